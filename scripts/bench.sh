@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# scripts/bench.sh [--quick]: builds and runs every benchmark, writes benchmarks.jsonl (one JSON
+# object per result; speeds are ratios against a reference measured in the same run) and
+# regenerates the results table in BENCHMARKS.md.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+quick=()
+[ "${1:-}" = "--quick" ] && quick=(--quick)
+"$root/scripts/build.sh"
+export BPLBM_JSONL="$root/benchmarks.jsonl"
+: > "$BPLBM_JSONL"
+b="$root/build"
+
+# Each benchmark prints its JSON lines itself (through tests/common/json_line.hpp, which also
+# appends them to $BPLBM_JSONL) or, for scripts, on stdout lines starting with {"case".
+benchmarks=()
+status=0
+for cmd in "${benchmarks[@]}"; do
+  echo "bench: $cmd ${quick[*]}"
+  eval "$cmd ${quick[*]}" || { echo "bench: '$cmd' failed" >&2; status=1; }
+done
+"$root/scripts/update_results_doc.sh" benchmark "$BPLBM_JSONL" "$root/BENCHMARKS.md"
+exit $status

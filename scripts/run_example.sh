@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# scripts/run_example.sh [name] [bplbm options...]: installs missing dependencies, builds into
+# build/ and runs examples/<name> with bplbm (default: the default example below) in
+# out/<name>/. Prints where the ParaView-readable output went.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+default_example=granular_settling
+name=${1:-$default_example}
+[ $# -gt 0 ] && shift
+
+dir="$root/examples/$name"
+scripts=("$dir"/in.*)
+if [ ! -d "$dir" ] || [ ! -f "${scripts[0]}" ]; then
+  echo "run_example: no example '$name'. Available:" >&2
+  for d in "$root"/examples/*/; do [ -n "$(ls "$d"in.* 2>/dev/null)" ] && echo "  $(basename "$d")" >&2; done
+  exit 1
+fi
+"$root/scripts/build.sh"
+
+out="$root/out/$name"
+mkdir -p "$out"
+cd "$out"
+ranks=${BPLBM_RANKS:-1}
+echo "run_example: $name (${scripts[0]##*/}) on $ranks rank(s) in $out"
+if [ "$ranks" -gt 1 ]; then
+  mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$root/build/bplbm" -in "${scripts[0]}" "$@"
+else
+  "$root/build/bplbm" -in "${scripts[0]}" "$@"
+fi
+echo
+echo "run_example: finished. ParaView-readable output in $out:"
+find "$out" -name '*.pvd' -o -name '*.pvtp' -o -name '*.vtp' -o -name '*.pvti' -o -name '*.vti' |
+  sed "s|^$out/||" | sort | sed -n '1,5p;$p' | uniq | sed 's/^/  /'
+echo "  (open the .pvd / the *.vtp series in ParaView)"
