@@ -78,7 +78,7 @@ if(BPLBM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(BPLBM_BUILD_BENCHMARKS)
+if(BPLBM_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   find_package(benchmark)
   if(NOT benchmark_FOUND)
     message(FATAL_ERROR "Google Benchmark not found: install Debian package libbenchmark-dev "
