@@ -15,3 +15,13 @@ target_compile_options(lbm ${LBM_SCOPE} ${BPLBM_ARCH_FLAGS})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(lbm ${LBM_SCOPE} OpenMP::OpenMP_CXX)
 endif()
+
+# MPI blocks (lbm/mpi) and VTK output (lbm/io): their sources build to nothing without these.
+if(BPLBM_WITH_MPI)
+  target_link_libraries(lbm PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(lbm PUBLIC LBM_WITH_MPI)
+endif()
+if(BPLBM_WITH_VTK)
+  target_link_libraries(lbm PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  target_compile_definitions(lbm PUBLIC LBM_WITH_VTK)
+endif()
