@@ -53,8 +53,8 @@ Fix* create_fix(LAMMPS* lmp, int narg, char** arg) {
   return new T(lmp, narg, arg);
 }
 template <class T>
-Compute* create_compute(LAMMPS* lmp, int narg, char** arg) {
-  return new T(lmp, narg, arg);
+Compute* create_compute(LAMMPS* lmp, int iarg, int narg, char** arg) {
+  return new T(lmp, iarg, narg, arg);  // LIGGGHTS computes take (lmp, int& iarg, narg, arg)
 }
 
 }  // namespace

@@ -3,6 +3,16 @@
 #ifndef BPLBM_STYLES_H
 #define BPLBM_STYLES_H
 
-#define BPLBM_STYLES
+#include "compute_bpm_bond.h"
+#include "fix_bpm_bond.h"
+#include "pair_bpm_contact.h"
+
+#define BPLBM_STYLES                                                                       \
+  BPLBM_PAIR("bpm/contact", LAMMPS_NS::PairBpmContact,                                     \
+             "contact-bond model (Potyondy & Cundall 2004) with tensile/shear breakage")   \
+  BPLBM_FIX("bpm/bond", LAMMPS_NS::FixBpmBond,                                             \
+            "per-atom contact/bond store of bpm/contact; bonds at setup; broken-bond VTK") \
+  BPLBM_COMPUTE("bpm/bond", LAMMPS_NS::ComputeBpmBond,                                     \
+                "bpm/bond counts: intact, broken tension/shear, dropped; bonds per atom")
 
 #endif

@@ -1,0 +1,422 @@
+#include "fix_bpm_bond.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using bplbm::bpm::PairState;
+
+FixBpmBond::FixBpmBond(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (!atom->radius_flag || !atom->omega_flag)
+    error->all(FLERR, "Fix bpm/bond requires atom_style granular (radius and omega)");
+  if (atom->map_style == 0)
+    error->all(FLERR, "Fix bpm/bond requires 'atom_modify map array' (bond partners by ID)");
+
+  for (int iarg = 3; iarg < narg;) {
+    if (strcmp(arg[iarg], "create") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Illegal fix bpm/bond command: create needs setup|step N|none");
+      int next = iarg + 1;
+      if (strcmp(arg[next], "at") == 0) ++next;  // "create at setup" reads as in the issue
+      if (next >= narg)
+        error->all(FLERR, "Illegal fix bpm/bond command: create needs setup|step N|none");
+      if (strcmp(arg[next], "setup") == 0) {
+        creation_ = Creation::setup;
+        iarg = next + 1;
+      } else if (strcmp(arg[next], "step") == 0) {
+        if (next + 1 >= narg)
+          error->all(FLERR, "Illegal fix bpm/bond command: create step needs N");
+        creation_ = Creation::step;
+        creation_step_ = force->inumeric(FLERR, arg[next + 1]);
+        if (creation_step_ < 0)
+          error->all(FLERR, "Illegal fix bpm/bond command: create step N needs N >= 0");
+        iarg = next + 2;
+      } else if (strcmp(arg[next], "none") == 0) {
+        creation_ = Creation::none;
+        iarg = next + 1;
+      } else {
+        error->all(FLERR, "Illegal fix bpm/bond command: create must be setup, step N or none");
+      }
+    } else if (strcmp(arg[iarg], "tolerance") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Illegal fix bpm/bond command: tolerance needs a value");
+      tolerance_ = force->numeric(FLERR, arg[iarg + 1]);
+      if (tolerance_ < 0.0)
+        error->all(
+            FLERR,
+            "Illegal fix bpm/bond command: tolerance must be >= 0 (a fraction of the mean radius)");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "vtk") == 0) {
+      if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix bpm/bond command: vtk needs N file");
+      vtk_every_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (vtk_every_ <= 0) error->all(FLERR, "Illegal fix bpm/bond command: vtk N needs N > 0");
+      vtk_file_ = arg[iarg + 2];
+      iarg += 3;
+    } else {
+      char msg[256];
+      snprintf(
+          msg, sizeof msg,
+          "Illegal fix bpm/bond command: unknown keyword '%s' (allowed: create, tolerance, vtk)",
+          arg[iarg]);
+      error->all(FLERR, msg);
+    }
+  }
+
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  // Modify::setup() calls set_arrays() on every atom after the setup force evaluation of a new
+  // fix's first run when just_created is set: that would wipe the bonds made in that evaluation.
+  just_created = 0;
+  if (vtk_every_ > 0) nevery = vtk_every_;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+}
+
+FixBpmBond::~FixBpmBond() {
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+}
+
+int FixBpmBond::setmask() {
+  int mask = PRE_EXCHANGE | POST_RUN;
+  if (vtk_every_ > 0) mask |= END_OF_STEP;
+  return mask;
+}
+
+void FixBpmBond::init() {
+  if (!force->pair || !force->pair_match("bpm/contact", 0))
+    error->all(FLERR, "Fix bpm/bond needs pair_style bpm/contact (alone or in hybrid/overlay)");
+}
+
+bool FixBpmBond::bonding_due() const {
+  if (bonds_made_) return false;
+  switch (creation_) {
+    case Creation::setup:
+      return update->setupflag != 0;
+    case Creation::step:
+      return update->ntimestep == creation_step_;
+    case Creation::none:
+      break;
+  }
+  return false;
+}
+
+FixBpmBond::Record* FixBpmBond::find(int i, int partner) {
+  for (Record& r : records_[i])
+    if (r.partner == partner) return &r;
+  return nullptr;
+}
+
+void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double x[3]) {
+  if (mode == PairState::broken_tension)
+    broken_tension_ += 1.0;
+  else
+    broken_shear_ += 1.0;
+  if (vtk_every_ > 0)
+    broken_new_.push_back({std::min(tag_a, tag_b),
+                           std::max(tag_a, tag_b),
+                           static_cast<int>(mode),
+                           update->ntimestep,
+                           update->get_cur_time(),
+                           {x[0], x[1], x[2]}});
+}
+
+void FixBpmBond::remove_unseen(long stamp) {
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    auto& list = records_[i];
+    for (std::size_t k = 0; k < list.size();) {
+      if (list[k].stamp == stamp) {
+        ++k;
+        continue;
+      }
+      if (list[k].history.state == PairState::bonded) {
+        if (atom->map(list[k].partner) >= 0) {
+          char msg[256];
+          snprintf(msg, sizeof msg,
+                   "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list; "
+                   "increase the neighbor skin above the largest bond stretch",
+                   atom->tag[i], list[k].partner);
+          error->one(FLERR, msg);
+        }
+        dropped_ += 1.0;  // the partner was deleted: only this atom's copy of the bond is left
+      }
+      list[k] = list.back();
+      list.pop_back();
+    }
+  }
+}
+
+int FixBpmBond::intact_bonds(int i) const {
+  int n = 0;
+  for (const Record& r : records_[i])
+    if (r.history.state == PairState::bonded) ++n;
+  return n;
+}
+
+void FixBpmBond::global_counts(double counts[4]) {
+  double local[4] = {0.0, broken_tension_, broken_shear_, dropped_};
+  const int* tag = atom->tag;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (const Record& r : records_[i])
+      if (r.history.state == PairState::bonded && tag[i] < r.partner) local[0] += 1.0;
+  MPI_Allreduce(local, counts, 4, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// ---------------------------------------------------------------- per-atom storage callbacks
+
+void FixBpmBond::grow_arrays(int nmax) {
+  records_.resize(nmax);
+}
+
+void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
+  records_[j] = records_[i];
+}
+
+void FixBpmBond::set_arrays(int i) {
+  records_[i].clear();
+}
+
+void FixBpmBond::pack_record(const Record& r, double* buf) const {
+  const auto& h = r.history;
+  buf[0] = r.partner;
+  buf[1] = static_cast<int>(h.state);
+  buf[2] = h.overlap0;
+  buf[3] = h.shear[0];
+  buf[4] = h.shear[1];
+  buf[5] = h.shear[2];
+  buf[6] = h.strength_n;
+  buf[7] = h.strength_s;
+}
+
+FixBpmBond::Record FixBpmBond::unpack_record(const double* buf) const {
+  Record r;
+  auto& h = r.history;
+  r.partner = static_cast<int>(buf[0]);
+  h.state = static_cast<PairState>(static_cast<int>(buf[1]));
+  h.overlap0 = buf[2];
+  h.shear[0] = buf[3];
+  h.shear[1] = buf[4];
+  h.shear[2] = buf[5];
+  h.strength_n = buf[6];
+  h.strength_s = buf[7];
+  return r;
+}
+
+int FixBpmBond::pack_exchange(int i, double* buf) {
+  const auto& list = records_[i];
+  buf[0] = static_cast<double>(list.size());
+  int m = 1;
+  for (const Record& r : list) {
+    pack_record(r, &buf[m]);
+    m += kValuesPerRecord;
+  }
+  return m;
+}
+
+int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
+  const int n = static_cast<int>(buf[0]);
+  auto& list = records_[nlocal];
+  list.clear();
+  int m = 1;
+  for (int k = 0; k < n; ++k, m += kValuesPerRecord) list.push_back(unpack_record(&buf[m]));
+  return m;
+}
+
+// Exchange buffers are sized per atom from comm->maxexchange_fix: keep it above the longest
+// record list, which grows with the data (no fixed number of bonds per atom).
+void FixBpmBond::update_exchange_size() {
+  std::size_t longest = 0;
+  for (int i = 0; i < atom->nlocal; ++i) longest = std::max(longest, records_[i].size());
+  const int needed = 1 + kValuesPerRecord * static_cast<int>(longest);
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, needed);
+}
+
+void FixBpmBond::setup_pre_exchange() {
+  update_exchange_size();
+}
+
+void FixBpmBond::pre_exchange() {
+  update_exchange_size();
+}
+
+int FixBpmBond::pack_restart(int i, double* buf) {
+  // buf[0] is the number of values this fix stores for the atom, itself included.
+  const int m = pack_exchange(i, &buf[1]);
+  buf[0] = m + 1;
+  return m + 1;
+}
+
+void FixBpmBond::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+}
+
+int FixBpmBond::size_restart(int i) {
+  return 2 + kValuesPerRecord * static_cast<int>(records_[i].size());
+}
+
+int FixBpmBond::maxsize_restart() {
+  int longest = 0;
+  for (int i = 0; i < atom->nlocal; ++i) longest = std::max(longest, size_restart(i));
+  int global = 0;
+  MPI_Allreduce(&longest, &global, 1, MPI_INT, MPI_MAX, world);
+  return global;
+}
+
+double FixBpmBond::memory_usage() {
+  double bytes = records_.capacity() * sizeof(std::vector<Record>);
+  for (const auto& list : records_) bytes += list.capacity() * sizeof(Record);
+  return bytes;
+}
+
+// ---------------------------------------------------------------- global state, restart
+
+namespace {
+
+constexpr int kValuesPerBreak = 8;
+
+void pack_break(const FixBpmBond::BrokenBond& b, std::vector<double>& out) {
+  const double values[kValuesPerBreak] = {double(b.tag_a), double(b.tag_b), double(b.mode),
+                                          double(b.step),  b.time,          b.x[0],
+                                          b.x[1],          b.x[2]};
+  out.insert(out.end(), values, values + kValuesPerBreak);
+}
+
+FixBpmBond::BrokenBond unpack_break(const double* v) {
+  return {int(v[0]), int(v[1]), int(v[2]), bigint(v[3]), v[4], {v[5], v[6], v[7]}};
+}
+
+}  // namespace
+
+void FixBpmBond::gather_broken() {
+  std::vector<double> mine;
+  mine.reserve(broken_new_.size() * kValuesPerBreak);
+  for (const BrokenBond& b : broken_new_) pack_break(b, mine);
+  broken_new_.clear();
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0)
+    for (int p = 0; p < comm->nprocs; ++p) {
+      offsets[p] = total;
+      total += counts[p];
+    }
+  std::vector<double> all(std::max(total, 1));
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, world);
+  if (comm->me != 0) return;
+  for (int k = 0; k < total; k += kValuesPerBreak) broken_all_.push_back(unpack_break(&all[k]));
+  // The same order on any number of ranks: by step, then by atom IDs.
+  std::sort(broken_all_.begin(), broken_all_.end(), [](const BrokenBond& a, const BrokenBond& b) {
+    if (a.step != b.step) return a.step < b.step;
+    if (a.tag_a != b.tag_a) return a.tag_a < b.tag_a;
+    return a.tag_b < b.tag_b;
+  });
+}
+
+void FixBpmBond::write_restart(FILE* fp) {
+  double counts[4];
+  global_counts(counts);
+  gather_broken();
+  if (comm->me != 0) return;
+  std::vector<double> list = {double(bonds_made_), counts[1], counts[2], counts[3],
+                              double(broken_all_.size())};
+  for (const BrokenBond& b : broken_all_) pack_break(b, list);
+  const int n = static_cast<int>(list.size());
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(list.data(), sizeof(double), n, fp);
+}
+
+void FixBpmBond::restart(char* buf) {
+  const double* list = reinterpret_cast<double*>(buf + sizeof(int));
+  bonds_made_ = static_cast<int>(list[0]);
+  // The totals go to rank 0; global_counts() sums over ranks.
+  broken_tension_ = comm->me == 0 ? list[1] : 0.0;
+  broken_shear_ = comm->me == 0 ? list[2] : 0.0;
+  dropped_ = comm->me == 0 ? list[3] : 0.0;
+  broken_all_.clear();
+  if (comm->me != 0) return;
+  const int n = static_cast<int>(list[4]);
+  for (int k = 0; k < n; ++k) broken_all_.push_back(unpack_break(&list[5 + k * kValuesPerBreak]));
+}
+
+// ---------------------------------------------------------------- VTK output of broken bonds
+
+void FixBpmBond::end_of_step() {
+  write_vtk();
+}
+
+void FixBpmBond::post_run() {
+  if (vtk_every_ > 0) write_vtk();
+  double counts[4];
+  global_counts(counts);
+  if (comm->me == 0 && counts[3] > 0.0) {
+    char msg[160];
+    snprintf(msg, sizeof msg,
+             "Fix bpm/bond: %.0f bond(s) dropped so far because a partner atom was deleted",
+             counts[3]);
+    error->warning(FLERR, msg);
+  }
+}
+
+// Broken bonds as VTK XML PolyData (points at the contact point, with mode 2 = tension,
+// 3 = shear, the step and time of the break and the two atom IDs). Written to a temporary file
+// and renamed, so a reader sees the whole file or the previous one.
+void FixBpmBond::write_vtk() {
+  gather_broken();
+  if (comm->me != 0) return;
+  const std::string tmp = vtk_file_ + ".tmp";
+  FILE* fp = fopen(tmp.c_str(), "w");
+  if (!fp) {
+    const std::string msg = "Fix bpm/bond: cannot open vtk file " + tmp;
+    error->one(FLERR, msg.c_str());
+  }
+  const std::size_t n = broken_all_.size();
+  fprintf(fp,
+          "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+          "byte_order=\"LittleEndian\">\n<PolyData>\n"
+          "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"%zu\" NumberOfLines=\"0\" "
+          "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
+          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
+          n, n);
+  for (const BrokenBond& b : broken_all_) fprintf(fp, "%.9g %.9g %.9g\n", b.x[0], b.x[1], b.x[2]);
+  fprintf(fp, "</DataArray>\n</Points>\n<PointData Scalars=\"mode\">\n");
+  fprintf(fp, "<DataArray type=\"Int32\" Name=\"mode\" format=\"ascii\">\n");
+  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.mode);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"step\" format=\"ascii\">\n");
+  for (const BrokenBond& b : broken_all_) fprintf(fp, BIGINT_FORMAT "\n", b.step);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Float64\" Name=\"time\" format=\"ascii\">\n");
+  for (const BrokenBond& b : broken_all_) fprintf(fp, "%.9g\n", b.time);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_a\" format=\"ascii\">\n");
+  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.tag_a);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_b\" format=\"ascii\">\n");
+  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.tag_b);
+  fprintf(fp, "</DataArray>\n</PointData>\n<Verts>\n");
+  fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k + 1);
+  fprintf(fp, "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n");
+  const bool ok = fclose(fp) == 0;
+  if (!ok || std::rename(tmp.c_str(), vtk_file_.c_str()) != 0) {
+    const std::string msg = "Fix bpm/bond: cannot write vtk file " + vtk_file_;
+    error->one(FLERR, msg.c_str());
+  }
+}

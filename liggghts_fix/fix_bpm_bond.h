@@ -1,0 +1,107 @@
+// fix bpm/bond: the per-atom store of contact and bond history used by pair_style bpm/contact.
+//
+// Every pair in contact or bonded is recorded with both of its atoms (partner ID + history, in
+// the orientation of the lower-ID atom), so each rank owns what it needs for its own atoms with
+// newton off, and the records migrate with the atoms and go into restart files. The fix also
+// decides when bonds are made, keeps the global break counters and writes broken bonds as VTK.
+#ifdef FIX_CLASS
+#else
+
+#ifndef BPLBM_FIX_BPM_BOND_H
+#define BPLBM_FIX_BPM_BOND_H
+
+#include <string>
+#include <vector>
+
+#include "bpm_force_law.h"
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixBpmBond : public Fix {
+ public:
+  struct Record {
+    int partner = 0;  // atom ID of the other atom
+    bplbm::bpm::PairHistory history;
+    long stamp = -1;  // last pair evaluation that saw this pair
+  };
+
+  struct BrokenBond {
+    int tag_a, tag_b;  // tag_a < tag_b
+    int mode;          // PairState::broken_tension or broken_shear
+    bigint step;
+    double time;
+    double x[3];  // contact point
+  };
+
+  FixBpmBond(class LAMMPS*, int, char**);
+  ~FixBpmBond() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void end_of_step() override;
+  void post_run() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+  double memory_usage() override;
+
+  // --- interface for pair_style bpm/contact ---
+  // True while the pair evaluation in progress should bond the touching pairs.
+  bool bonding_due() const;
+  // Called by the pair after an evaluation that made bonds.
+  void bonds_made() { bonds_made_ = 1; }
+  // A new number for each pair evaluation; records seen in it carry it as their stamp.
+  long next_stamp() { return ++stamp_; }
+  // Pairs whose gap is below this fraction of their mean radius are bonded.
+  double bond_tolerance() const { return tolerance_; }
+  std::vector<Record>& records(int i) { return records_[i]; }
+  Record* find(int i, int partner);
+  // Called by the pair, once per bond, on the rank owning the lower-ID atom.
+  void record_break(int tag_a, int tag_b, bplbm::bpm::PairState mode, const double x[3]);
+  // Removes the records not seen in evaluation `stamp` (pairs out of the neighbor list);
+  // intact bonds whose partner is gone are counted as dropped.
+  void remove_unseen(long stamp);
+
+  // Global counts (collective): intact bonds, broken in tension, broken in shear, dropped.
+  void global_counts(double counts[4]);
+  int intact_bonds(int i) const;
+
+ private:
+  enum class Creation { setup, step, none };
+  static constexpr int kValuesPerRecord = 8;
+
+  void pack_record(const Record& r, double* buf) const;
+  Record unpack_record(const double* buf) const;
+  void update_exchange_size();
+  void gather_broken();
+  void write_vtk();
+
+  std::vector<std::vector<Record> > records_;
+  Creation creation_ = Creation::setup;
+  bigint creation_step_ = 0;
+  double tolerance_ = 1.0e-6;
+  int bonds_made_ = 0;
+  long stamp_ = 0;  // 1 once bonds were made (saved in restart files)
+  double broken_tension_ = 0.0, broken_shear_ = 0.0, dropped_ = 0.0;  // this rank's counts
+
+  int vtk_every_ = 0;
+  std::string vtk_file_;
+  std::vector<BrokenBond> broken_new_;  // this rank's breaks not yet gathered
+  std::vector<BrokenBond> broken_all_;  // rank 0: every break so far, sorted
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

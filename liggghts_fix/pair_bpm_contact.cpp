@@ -1,0 +1,404 @@
+#include "pair_bpm_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_bpm_bond.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+namespace bpm = bplbm::bpm;
+
+namespace {
+
+double parse_positive(LAMMPS_NS::Force* force, LAMMPS_NS::Error* error, const char* style,
+                      const char* key, const char* value, bool allow_zero) {
+  const double v = force->numeric(FLERR, value);
+  if (v < 0.0 || (!allow_zero && v == 0.0)) {
+    char msg[256];
+    snprintf(msg, sizeof msg, "Illegal %s command: %s = %s must be %s", style, key, value,
+             allow_zero ? ">= 0" : "> 0");
+    error->all(FLERR, msg);
+  }
+  return v;
+}
+
+}  // namespace
+
+PairBpmContact::PairBpmContact(LAMMPS* lmp) : Pair(lmp) {
+  single_enable = 0;
+  restartinfo = 0;
+  // With newton off a pair's force reaches only owned atoms: the virial is tallied per pair.
+  no_virial_fdotr_compute = 1;
+}
+
+PairBpmContact::~PairBpmContact() {
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairBpmContact::allocate() {
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) setflag[i][j] = 0;
+  coeff_.assign(n + 1, std::vector<BondCoeff>(n + 1));
+}
+
+// pair_style bpm/contact contact linear|hertz kn KN kt KT friction MU
+void PairBpmContact::settings(int narg, char** arg) {
+  const char* style = "pair_style bpm/contact";
+  bool have[4] = {false, false, false, false};
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg) {
+      char msg[160];
+      snprintf(msg, sizeof msg, "Illegal %s command: keyword '%s' needs a value", style, arg[iarg]);
+      error->all(FLERR, msg);
+    }
+    const char* key = arg[iarg];
+    const char* value = arg[iarg + 1];
+    if (strcmp(key, "contact") == 0) {
+      if (strcmp(value, "linear") == 0)
+        contact_.model = bpm::ContactModel::linear;
+      else if (strcmp(value, "hertz") == 0)
+        contact_.model = bpm::ContactModel::hertz;
+      else
+        error->all(FLERR,
+                   "Illegal pair_style bpm/contact command: contact must be linear or hertz");
+      have[0] = true;
+    } else if (strcmp(key, "kn") == 0) {
+      contact_.kn = parse_positive(force, error, style, key, value, false);
+      have[1] = true;
+    } else if (strcmp(key, "kt") == 0) {
+      contact_.kt = parse_positive(force, error, style, key, value, false);
+      have[2] = true;
+    } else if (strcmp(key, "friction") == 0) {
+      contact_.mu = parse_positive(force, error, style, key, value, true);
+      have[3] = true;
+    } else {
+      char msg[200];
+      snprintf(msg, sizeof msg,
+               "Illegal %s command: unknown keyword '%s' (allowed: contact, kn, kt, friction)",
+               style, key);
+      error->all(FLERR, msg);
+    }
+  }
+  if (!(have[0] && have[1] && have[2] && have[3]))
+    error->all(FLERR,
+               "Illegal pair_style bpm/contact command: needs contact linear|hertz kn KN kt KT "
+               "friction MU");
+}
+
+// pair_coeff I J bond_kn KNB bond_kt KTB bond_fn FBN bond_fs FBS [spread weibull M seed S]
+void PairBpmContact::coeff(int narg, char** arg) {
+  const char* style = "pair_coeff (bpm/contact)";
+  if (narg < 2) error->all(FLERR, "Incorrect args for pair coefficients: need I J and keywords");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  force->bounds(arg[0], atom->ntypes, ilo, ihi);
+  force->bounds(arg[1], atom->ntypes, jlo, jhi);
+
+  BondCoeff c;
+  bool have[4] = {false, false, false, false};
+  for (int iarg = 2; iarg < narg;) {
+    const char* key = arg[iarg];
+    if (strcmp(key, "spread") == 0) {
+      if (iarg + 4 >= narg || strcmp(arg[iarg + 1], "weibull") != 0 ||
+          strcmp(arg[iarg + 3], "seed") != 0)
+        error->all(FLERR, "Illegal pair_coeff bpm/contact command: spread weibull M seed S");
+      c.weibull_shape = parse_positive(force, error, style, "weibull M", arg[iarg + 2], false);
+      c.seed = force->inumeric(FLERR, arg[iarg + 4]);
+      if (c.seed <= 10000)
+        error->all(FLERR, "Illegal pair_coeff bpm/contact command: seed must be a prime > 10000");
+      iarg += 5;
+      continue;
+    }
+    if (iarg + 1 >= narg) {
+      char msg[160];
+      snprintf(msg, sizeof msg, "Illegal %s command: keyword '%s' needs a value", style, key);
+      error->all(FLERR, msg);
+    }
+    const char* value = arg[iarg + 1];
+    if (strcmp(key, "bond_kn") == 0) {
+      c.bond.kn = parse_positive(force, error, style, key, value, false);
+      have[0] = true;
+    } else if (strcmp(key, "bond_kt") == 0) {
+      c.bond.kt = parse_positive(force, error, style, key, value, false);
+      have[1] = true;
+    } else if (strcmp(key, "bond_fn") == 0) {
+      c.bond.fn = parse_positive(force, error, style, key, value, false);
+      have[2] = true;
+    } else if (strcmp(key, "bond_fs") == 0) {
+      c.bond.fs = parse_positive(force, error, style, key, value, false);
+      have[3] = true;
+    } else {
+      char msg[220];
+      snprintf(msg, sizeof msg,
+               "Illegal %s command: unknown keyword '%s' (allowed: bond_kn, bond_kt, bond_fn, "
+               "bond_fs, spread)",
+               style, key);
+      error->all(FLERR, msg);
+    }
+    iarg += 2;
+  }
+  if (!(have[0] && have[1] && have[2] && have[3]))
+    error->all(FLERR,
+               "Illegal pair_coeff bpm/contact command: needs bond_kn KNB bond_kt KTB bond_fn FBN "
+               "bond_fs FBS");
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; ++i)
+    for (int j = std::max(jlo, i); j <= jhi; ++j) {
+      coeff_[i][j] = coeff_[j][i] = c;
+      setflag[i][j] = 1;
+      ++count;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair selected");
+}
+
+void PairBpmContact::init_style() {
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair bpm/contact requires atom_style granular (radius, rmass, omega)");
+  if (force->newton_pair)
+    error->all(FLERR,
+               "Pair bpm/contact requires newton off (each rank evaluates its own atoms' pairs)");
+  if (!comm->ghost_velocity)
+    error->all(FLERR,
+               "Pair bpm/contact requires ghost velocities: use 'communicate single vel yes'");
+
+  const int nstore = modify->n_fixes_style_strict("bpm/bond");
+  if (nstore != 1)
+    error->all(FLERR,
+               "Pair bpm/contact needs exactly one fix bpm/bond (the contact and bond store)");
+  store_ = static_cast<FixBpmBond*>(modify->find_fix_style_strict("bpm/bond", 0));
+
+  const int r = neighbor->request(this);
+  neighbor->requests[r]->half = 0;
+  neighbor->requests[r]->gran = 1;
+
+  // Ghost atoms must reach 2 * the largest radius, including particles still to be inserted.
+  double local_max = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) local_max = std::max(local_max, atom->radius[i]);
+  MPI_Allreduce(&local_max, &max_radius_, 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int f = 0; f < modify->nfix; ++f)
+    for (int t = 1; t <= atom->ntypes; ++t)
+      max_radius_ = std::max(max_radius_, modify->fix[f]->max_rad(t));
+
+  // A bond is found through the neighbor list: it must stay in it until it breaks in tension.
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j) {
+      if (!setflag[i][j]) continue;
+      const bpm::BondParams& b = coeff_[i][j].bond;
+      const double stretch = b.fn / b.kn;
+      if (coeff_[i][j].weibull_shape == 0.0 && neighbor->skin <= stretch) {
+        char msg[256];
+        snprintf(msg, sizeof msg,
+                 "Pair bpm/contact: neighbor skin %g must exceed the largest bond stretch "
+                 "bond_fn/bond_kn = %g (types %d %d)",
+                 neighbor->skin, stretch, i, j);
+        error->all(FLERR, msg);
+      }
+    }
+  check_timestep();
+}
+
+// Critical time step of a chain of the lightest particles on the stiffest spring,
+// dt_c = sqrt(m_min / k_max) (the stability limit 2/omega_max of velocity Verlet with
+// omega_max^2 = 4 k / m). Hertz contacts use their tangent stiffness 3/2 K_n sqrt(delta) at an
+// overlap of 5% of the smallest radius.
+void PairBpmContact::check_timestep() {
+  double local[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  for (int i = 0; i < atom->nlocal; ++i) {
+    local[0] = std::min(local[0], atom->rmass[i]);
+    local[1] = std::min(local[1], atom->radius[i]);
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (atom->natoms == 0) return;
+  const double m_min = global[0], r_min = global[1];
+  double k_max = contact_.kt;
+  k_max = std::max(k_max, contact_.model == bpm::ContactModel::linear
+                              ? contact_.kn
+                              : 1.5 * contact_.kn * std::sqrt(0.05 * r_min));
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j)
+      if (setflag[i][j]) k_max = std::max({k_max, coeff_[i][j].bond.kn, coeff_[i][j].bond.kt});
+  const double dt_crit = std::sqrt(m_min / k_max);
+  if (comm->me == 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg,
+             "Pair bpm/contact: critical time step sqrt(m_min/k_max) = %g (m_min = %g, k_max = "
+             "%g); time step %g\n",
+             dt_crit, m_min, k_max, update->dt);
+    if (screen) fputs(msg, screen);
+    if (logfile) fputs(msg, logfile);
+  }
+  if (update->dt > dt_crit) {
+    char msg[200];
+    snprintf(msg, sizeof msg,
+             "Pair bpm/contact: time step %g exceeds the critical time step %g; reduce timestep",
+             update->dt, dt_crit);
+    error->all(FLERR, msg);
+  }
+}
+
+double PairBpmContact::init_one(int i, int j) {
+  if (!setflag[i][j]) {
+    char msg[160];
+    snprintf(msg, sizeof msg, "Pair bpm/contact: no pair_coeff for types %d %d (no mixing)", i, j);
+    error->all(FLERR, msg);
+  }
+  return 2.0 * max_radius_;
+}
+
+bpm::PairHistory PairBpmContact::make_bond(const BondCoeff& c, int tag_a, int tag_b,
+                                           double overlap) const {
+  double strength_n = 1.0, strength_s = 1.0;
+  if (c.weibull_shape > 0.0) {
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(tag_a) << 32) | static_cast<std::uint32_t>(tag_b);
+    const std::uint64_t seed = static_cast<std::uint64_t>(c.seed);
+    strength_n = bpm::weibull_factor(c.weibull_shape, bpm::hash_uniform(2 * seed, key));
+    strength_s = bpm::weibull_factor(c.weibull_shape, bpm::hash_uniform(2 * seed + 1, key));
+  }
+  return bpm::new_bond(overlap, strength_n, strength_s);
+}
+
+// Every pair is evaluated in the orientation of its lower-ID atom a, so the ranks that own a
+// and b (newton off: both see the pair) compute bit-identical forces and histories, and each
+// stores them with its own atom. A break is counted by the rank that owns a.
+void PairBpmContact::compute(int eflag, int vflag) {
+  if (eflag || vflag)
+    ev_setup(eflag, vflag);
+  else
+    evflag = vflag_fdotr = 0;
+
+  double** x = atom->x;
+  double** v = atom->v;
+  double** f = atom->f;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+  const double* radius = atom->radius;
+  const int* tag = atom->tag;
+  const int* type = atom->type;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+
+  const bool bonding = store_->bonding_due();
+  const int bond_group = store_->groupbit;
+  const double tolerance = store_->bond_tolerance();
+  const long stamp = store_->next_stamp();
+
+  const int inum = list->inum;
+  const int* ilist = list->ilist;
+  const int* numneigh = list->numneigh;
+  int** firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int* jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int a = tag[i] < tag[j] ? i : j;
+      const int b = tag[i] < tag[j] ? j : i;
+      const bool own_a = a < nlocal, own_b = b < nlocal;
+
+      const double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+      const double r = std::sqrt(bpm::dot3(del, del));
+      const double radsum = radius[a] + radius[b];
+      const double overlap = radsum - r;
+
+      FixBpmBond::Record* rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
+      FixBpmBond::Record* rec_b = own_b ? store_->find(b, tag[a]) : nullptr;
+      const FixBpmBond::Record* known = rec_a ? rec_a : rec_b;
+      const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
+                            overlap > -tolerance * 0.5 * radsum &&
+                            !(known && known->history.state == bpm::PairState::bonded);
+      if (!known && overlap <= 0.0 && !bond_now) continue;
+
+      const double rinv = 1.0 / r;
+      const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+      // Relative velocity of a's contact point with respect to b's.
+      const double vrel[3] = {v[a][0] - v[b][0], v[a][1] - v[b][1], v[a][2] - v[b][2]};
+      const double vn = bpm::dot3(vrel, n);
+      const double wr[3] = {radius[a] * omega[a][0] + radius[b] * omega[b][0],
+                            radius[a] * omega[a][1] + radius[b] * omega[b][1],
+                            radius[a] * omega[a][2] + radius[b] * omega[b][2]};
+      double dshear[3] = {(vrel[0] - vn * n[0] - (wr[1] * n[2] - wr[2] * n[1])) * dt,
+                          (vrel[1] - vn * n[1] - (wr[2] * n[0] - wr[0] * n[2])) * dt,
+                          (vrel[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])) * dt};
+
+      const BondCoeff& coeff = coeff_[type[a]][type[b]];
+      bpm::PairHistory h;
+      if (bond_now) {
+        h = make_bond(coeff, tag[a], tag[b], overlap);
+        dshear[0] = dshear[1] = dshear[2] = 0.0;  // a bond made now carries no load
+      } else if (known) {
+        h = known->history;
+      }
+      const bpm::PairForce pf = bpm::evaluate(contact_, coeff.bond, h, n, overlap, dshear);
+
+      if (pf.broke != bpm::PairState::contact && own_a) {
+        const double lever = radius[b] - 0.5 * overlap;
+        const double point[3] = {x[b][0] + lever * n[0], x[b][1] + lever * n[1],
+                                 x[b][2] + lever * n[2]};
+        store_->record_break(tag[a], tag[b], pf.broke, point);
+      }
+
+      // Keep the history while the pair is bonded or touching; otherwise leave it unseen so
+      // remove_unseen() drops it.
+      if (h.state == bpm::PairState::bonded || overlap > 0.0) {
+        if (own_a) {
+          if (!rec_a) rec_a = &store_->records(a).emplace_back(FixBpmBond::Record{tag[b], {}, -1});
+          rec_a->history = h;
+          rec_a->stamp = stamp;
+        }
+        if (own_b) {
+          if (!rec_b) rec_b = &store_->records(b).emplace_back(FixBpmBond::Record{tag[a], {}, -1});
+          rec_b->history = h;
+          rec_b->stamp = stamp;
+        }
+      }
+
+      const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
+                               pf.fn * n[2] + pf.ft[2]};
+      // Torque of the tangential force about each centre: -r n x F_t, for a and for b.
+      const double nxft[3] = {n[1] * pf.ft[2] - n[2] * pf.ft[1], n[2] * pf.ft[0] - n[0] * pf.ft[2],
+                              n[0] * pf.ft[1] - n[1] * pf.ft[0]};
+      if (own_a)
+        for (int k = 0; k < 3; ++k) {
+          f[a][k] += force[k];
+          torque[a][k] -= radius[a] * nxft[k];
+        }
+      if (own_b)
+        for (int k = 0; k < 3; ++k) {
+          f[b][k] -= force[k];
+          torque[b][k] -= radius[b] * nxft[k];
+        }
+      if (evflag)
+        ev_tally_xyz(a, b, nlocal, 0, pf.energy, 0.0, force[0], force[1], force[2], del[0], del[1],
+                     del[2]);
+    }
+  }
+  store_->remove_unseen(stamp);
+  if (bonding) store_->bonds_made();
+}
