@@ -10,4 +10,5 @@ for name in $(grep -oE 'BPLBM_(PAIR|FIX|COMPUTE)\("[^"]+"' "$styles_h" | sed 's/
   grep -qE "^  (pair_style|fix|compute) +$name " <<<"$out" || { echo "bplbm -h does not list $name"; exit 1; }
   n=$((n + 1))
 done
+[ $n -gt 0 ] || { echo "no styles found in $styles_h"; exit 1; }
 echo "bplbm -h lists all $n bplbm styles"
