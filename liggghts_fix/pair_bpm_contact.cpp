@@ -364,20 +364,18 @@ void PairBpmContact::compute(int eflag, int vflag) {
         store_->record_break(tag[a], tag[b], pf.broke, point);
       }
 
-      // Keep the history while the pair is bonded or touching; otherwise leave it unseen so
-      // remove_unseen() drops it.
-      if (h.state == bpm::PairState::bonded || overlap > 0.0) {
-        if (own_a) {
-          if (!rec_a) rec_a = &store_->records(a).emplace_back(FixBpmBond::Record{tag[b], {}, -1});
-          rec_a->history = h;
-          rec_a->stamp = stamp;
+      // Keep the history while the pair is bonded or touching. Otherwise the updated history
+      // (contact ended, or bond just broken) is left unstamped and remove_unseen() drops it.
+      const bool keep = h.state == bpm::PairState::bonded || overlap > 0.0;
+      if (own_a && keep && !rec_a)
+        rec_a = &store_->records(a).emplace_back(FixBpmBond::Record{tag[b], {}, -1});
+      if (own_b && keep && !rec_b)
+        rec_b = &store_->records(b).emplace_back(FixBpmBond::Record{tag[a], {}, -1});
+      for (FixBpmBond::Record* rec : {rec_a, rec_b})
+        if (rec) {
+          rec->history = h;
+          if (keep) rec->stamp = stamp;
         }
-        if (own_b) {
-          if (!rec_b) rec_b = &store_->records(b).emplace_back(FixBpmBond::Record{tag[a], {}, -1});
-          rec_b->history = h;
-          rec_b->stamp = stamp;
-        }
-      }
 
       const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
                                pf.fn * n[2] + pf.ft[2]};

@@ -1,0 +1,16 @@
+# Tests of pair_style bpm/contact, fix bpm/bond and compute bpm/bond (issue 7).
+# Unit tests call the force law (liggghts_fix/bpm_force_law.h) directly; the others run the
+# bplbm executable on the scripts in inputs/ and check what it writes.
+bplbm_add_gtest(bpm_force_law_test SOURCES force_law_test.cpp LABELS unit TIMEOUT 60)
+target_include_directories(bpm_force_law_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+
+# bpm_add_run_test(NAME SOURCE LABELS...): a GoogleTest executable that drives bplbm.
+function(bpm_add_run_test name source)
+  bplbm_add_gtest(${name} SOURCES ${source} LABELS ${ARGN} TIMEOUT 300)
+  target_compile_definitions(${name} PRIVATE
+    BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPM_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/inputs"
+    BPM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/${name}.d" BPM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(${name} bplbm)
+endfunction()
+
+bpm_add_run_test(bpm_two_particle_test two_particle_test.cpp validation)
