@@ -1,0 +1,177 @@
+// A block of lattice cells: two population buffers in structure-of-arrays layout (f[q][cell],
+// x innermost, 64-byte aligned, padded strides), one ghost layer on every side (none in z for
+// 2D lattices) and a per-cell flag array. A block owns the global index range
+// [offset, offset + extent) of a global lattice, so a domain decomposition can place it.
+#ifndef LBM_BLOCK_HPP
+#define LBM_BLOCK_HPP
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+namespace lbm {
+
+using Index = std::ptrdiff_t;
+using Extent = std::array<int, 3>;
+
+// The global index range [lo, hi) a block owns.
+struct Box {
+  std::array<long, 3> lo{0, 0, 0};
+  std::array<long, 3> hi{0, 0, 0};
+};
+
+// Cell kinds in Block::flags(). Only `fluid` cells are updated by the bulk collide-stream sweep.
+enum CellFlag : std::uint8_t {
+  fluid = 0,
+  solid = 1,     // obstacle cell: half-way bounce-back on every link into it
+  excluded = 2,  // fluid cell updated by another sweep (e.g. particle-covered cells, IMB)
+};
+
+namespace detail {
+
+struct AlignedFree {
+  void operator()(void* p) const { ::operator delete (p, std::align_val_t{64}); }
+};
+
+// Rounds `n` elements up to whole cache lines and then to an odd number of cache lines, so that
+// no stride is a multiple of two lines (large power-of-two strides alias in the caches).
+inline Index padded_stride(Index n, Index line) {
+  Index lines = (n + line - 1) / line;
+  if (lines % 2 == 0) ++lines;
+  return lines * line;
+}
+
+}  // namespace detail
+
+template <class L, class T = double>
+class Block {
+ public:
+  using Lattice = L;
+  using Real = T;
+  static constexpr int D = L::D;
+  static constexpr int Q = L::Q;
+  static constexpr Index line = 64 / sizeof(T);  // elements per cache line
+
+  // A block covering `owned` of a `global` lattice; by default the whole lattice.
+  explicit Block(const Extent& global)
+      : Block(global, Box{{0, 0, 0}, {global[0], global[1], global[2]}}) {}
+
+  Block(const Extent& global, const Box& owned) : global_(global) {
+    for (int a = 0; a < 3; ++a) {
+      if (global[a] < 1)
+        throw std::invalid_argument("lbm::Block: global size along axis " + std::to_string(a) +
+                                    " is " + std::to_string(global[a]) + ", must be >= 1");
+      if (owned.lo[a] < 0 || owned.hi[a] > global[a] || owned.hi[a] <= owned.lo[a])
+        throw std::invalid_argument("lbm::Block: owned range [" + std::to_string(owned.lo[a]) +
+                                    ", " + std::to_string(owned.hi[a]) + ") along axis " +
+                                    std::to_string(a) + " is not a non-empty part of [0, " +
+                                    std::to_string(global[a]) + ")");
+      extent_[a] = static_cast<int>(owned.hi[a] - owned.lo[a]);
+      offset_[a] = owned.lo[a];
+    }
+    if (D == 2 && global[2] != 1)
+      throw std::invalid_argument("lbm::Block: a 2D lattice (" + std::string(L::name) +
+                                  ") needs nz = 1, got " + std::to_string(global[2]));
+    ghost_ = {1, 1, D == 3 ? 1 : 0};
+    // x = 0 starts a cache line; the ghost x = -1 ends the line before it.
+    stride_[0] = 1;
+    stride_[1] = detail::padded_stride(line + extent_[0] + 1, line);
+    stride_[2] = detail::padded_stride(stride_[1] * (extent_[1] + 2), line);
+    origin_ = line + stride_[1] + ghost_[2] * stride_[2];
+    cells_ = detail::padded_stride(origin_ + (extent_[2] + ghost_[2]) * stride_[2], line);
+    for (auto& buffer : f_) buffer = allocate<T>(Q * cells_);
+    flags_ = allocate<std::uint8_t>(cells_);
+    first_touch();
+  }
+
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
+
+  // Interior extent (owned cells), global offset of local cell (0,0,0), and the global size.
+  int nx() const { return extent_[0]; }
+  int ny() const { return extent_[1]; }
+  int nz() const { return extent_[2]; }
+  const Extent& extent() const { return extent_; }
+  const std::array<long, 3>& offset() const { return offset_; }
+  const Extent& global_size() const { return global_; }
+  // Ghost width per axis (1, 1, 1 in 3D; 1, 1, 0 in 2D).
+  const std::array<int, 3>& ghost() const { return ghost_; }
+
+  // Linear index of local cell (x, y, z); ghosts included: x in [-1, nx], etc.
+  Index index(int x, int y, int z = 0) const {
+    return origin_ + x + y * stride_[1] + z * stride_[2];
+  }
+  Index stride(int axis) const { return stride_[axis]; }
+  // Index offset of the neighbour in direction c[q].
+  Index neighbour_offset(int q) const {
+    return L::c[q][0] * stride_[0] + L::c[q][1] * stride_[1] + L::c[q][2] * stride_[2];
+  }
+  // Elements per population array (distance between f[q] and f[q+1]).
+  Index cells() const { return cells_; }
+  // Whether a sweep over this block is worth an OpenMP parallel region (small blocks lose more
+  // to the fork/join than they gain).
+  bool worth_threads() const { return Index(extent_[0]) * extent_[1] * extent_[2] >= 32768; }
+
+  // Population arrays. `src` holds the post-collision state of the last step; a step reads
+  // `src`, writes `dst` and swaps them.
+  T* src(int q) { return f_[current_].get() + q * cells_; }
+  const T* src(int q) const { return f_[current_].get() + q * cells_; }
+  T* dst(int q) { return f_[1 - current_].get() + q * cells_; }
+  T* src_base() { return f_[current_].get(); }
+  const T* src_base() const { return f_[current_].get(); }
+  T* dst_base() { return f_[1 - current_].get(); }
+  void swap() { current_ = 1 - current_; }
+
+  std::uint8_t* flags() { return flags_.get(); }
+  const std::uint8_t* flags() const { return flags_.get(); }
+  std::uint8_t flag(int x, int y, int z = 0) const { return flags_[index(x, y, z)]; }
+
+  bool is_ghost(int x, int y, int z) const {
+    return x < 0 || x >= extent_[0] || y < 0 || y >= extent_[1] || z < 0 || z >= extent_[2];
+  }
+
+ private:
+  template <class U>
+  static std::unique_ptr<U[], detail::AlignedFree> allocate(Index n) {
+    void* p = ::operator new (sizeof(U) * n, std::align_val_t{64});
+    return std::unique_ptr<U[], detail::AlignedFree>(static_cast<U*>(p));
+  }
+
+  // Zero both buffers and the flags row by row in the threads that will sweep them, so the
+  // pages land on their memory (first touch).
+  void first_touch() {
+    const Index row = stride_[1];
+    const Index total = cells_;
+    const Index rows = (total + row - 1) / row;
+    T* a = f_[0].get();
+    T* b = f_[1].get();
+    std::uint8_t* fl = flags_.get();
+#pragma omp parallel for schedule(static) if (worth_threads())
+    for (Index r = 0; r < rows; ++r) {
+      const Index begin = r * row;
+      const Index end = begin + row < total ? begin + row : total;
+      for (Index i = begin; i < end; ++i) fl[i] = fluid;
+      for (int q = 0; q < Q; ++q)
+        for (Index i = begin; i < end; ++i) a[q * total + i] = b[q * total + i] = T(0);
+    }
+  }
+
+  Extent global_;
+  Extent extent_{};
+  std::array<long, 3> offset_{};
+  std::array<int, 3> ghost_{};
+  std::array<Index, 3> stride_{};
+  Index origin_ = 0;
+  Index cells_ = 0;
+  int current_ = 0;
+  std::unique_ptr<T[], detail::AlignedFree> f_[2];
+  std::unique_ptr<std::uint8_t[], detail::AlignedFree> flags_;
+};
+
+}  // namespace lbm
+
+#endif

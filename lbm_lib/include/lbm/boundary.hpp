@@ -1,0 +1,226 @@
+// Boundary conditions, applied from precomputed lists to the SOURCE buffer before the pull sweep:
+// each entry writes the ghost (or solid-cell) populations that a fluid cell will pull, so the
+// bulk sweep never tests a cell. Order per step: halo/periodic ghost fill (halo.hpp), then
+//   1. ghost cells of velocity / pressure / outflow faces (non-equilibrium extrapolation,
+//      Guo, Zheng & Shi 2002; outflow copies the inner neighbour), then
+//   2. half-way bounce-back links into walls and solid cells (Ladd 1994, moving-wall term).
+//
+// Edges and corners: a ghost cell outside several boundary faces is a wall if any of them is a
+// wall (the first wall face in Face order gives the wall velocity); otherwise it is
+// extrapolated from the nearest interior cell with the values of the first such face.
+#ifndef LBM_BOUNDARY_HPP
+#define LBM_BOUNDARY_HPP
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lbm/block.hpp"
+#include "lbm/collision.hpp"
+
+namespace lbm {
+
+enum class Face { xlo = 0, xhi, ylo, yhi, zlo, zhi };
+enum class BoundaryType { periodic, wall, velocity, pressure, outflow };
+
+inline const char* to_string(Face f) {
+  static const char* names[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+  return names[static_cast<int>(f)];
+}
+inline const char* to_string(BoundaryType t) {
+  static const char* names[] = {"periodic", "wall", "velocity", "pressure", "outflow"};
+  return names[static_cast<int>(t)];
+}
+inline int axis_of(Face f) {
+  return static_cast<int>(f) / 2;
+}
+inline bool is_high(Face f) {
+  return static_cast<int>(f) % 2 == 1;
+}
+
+// Velocity as a function of the global cell coordinates (cell centres at integers; the ghost
+// layer of a face is at -1 or n).
+using VelocityProfile = std::function<std::array<double, 3>(double x, double y, double z)>;
+
+// What one face of the global lattice is: periodic (default), a wall moving with `velocity`,
+// a velocity inlet (`velocity` or `profile`), a pressure boundary at `density`, an outflow.
+struct FaceSpec {
+  BoundaryType type = BoundaryType::periodic;
+  std::array<double, 3> velocity{0, 0, 0};
+  double density = 1;
+  VelocityProfile profile;  // optional; overrides `velocity` for velocity faces
+
+  static FaceSpec periodic() { return {}; }
+  static FaceSpec wall(std::array<double, 3> u = {0, 0, 0}) {
+    return {BoundaryType::wall, u, 1, {}};
+  }
+  static FaceSpec inflow(std::array<double, 3> u) { return {BoundaryType::velocity, u, 1, {}}; }
+  static FaceSpec inflow(VelocityProfile profile) {
+    return {BoundaryType::velocity, {0, 0, 0}, 1, std::move(profile)};
+  }
+  static FaceSpec pressure(double density) {
+    return {BoundaryType::pressure, {0, 0, 0}, density, {}};
+  }
+  static FaceSpec outflow() { return {BoundaryType::outflow, {0, 0, 0}, 1, {}}; }
+};
+
+using FaceSpecs = std::array<FaceSpec, 6>;
+
+// Throws std::invalid_argument unless periodic faces come in pairs and 2D lattices have
+// periodic z faces.
+inline void validate(const FaceSpecs& faces, int dimension) {
+  for (int a = 0; a < 3; ++a) {
+    const bool lo = faces[2 * a].type == BoundaryType::periodic;
+    const bool hi = faces[2 * a + 1].type == BoundaryType::periodic;
+    if (lo != hi)
+      throw std::invalid_argument(
+          std::string("lbm: face ") + to_string(Face(2 * a)) + " is " +
+          to_string(faces[2 * a].type) + " but " + to_string(Face(2 * a + 1)) + " is " +
+          to_string(faces[2 * a + 1].type) + "; periodic faces must come in pairs");
+    if (a == 2 && dimension == 2 && !lo)
+      throw std::invalid_argument("lbm: a 2D lattice has no z faces; zlo/zhi must stay periodic");
+  }
+  for (const FaceSpec& f : faces)
+    if (f.type == BoundaryType::pressure && !(f.density > 0))
+      throw std::invalid_argument("lbm: pressure boundary density " + std::to_string(f.density) +
+                                  " must be > 0");
+}
+
+template <class L, class T>
+class Boundaries {
+ public:
+  // Builds the lists for `block` from the faces of the global lattice and the block's flags
+  // (solid cells, ghost cells included). rho0 is the wall density of the moving-wall term.
+  void build(const Block<L, T>& block, const FaceSpecs& faces, T rho0) {
+    validate(faces, L::D);
+    ghost_cells_.clear();
+    links_.clear();
+    const auto& n = block.extent();
+    const auto& g = block.ghost();
+    // Faces of this block that lie on a non-periodic global boundary.
+    std::array<bool, 6> on_boundary{};
+    for (int f = 0; f < 6; ++f) {
+      const int a = f / 2;
+      const bool at_edge =
+          f % 2 == 0 ? block.offset()[a] == 0 : block.offset()[a] + n[a] == block.global_size()[a];
+      on_boundary[f] = at_edge && faces[f].type != BoundaryType::periodic;
+    }
+    // Boundary faces that local cell (x, y, z) lies outside of, as a bit mask.
+    auto outside = [&](int x, int y, int z) {
+      const int c[3] = {x, y, z};
+      unsigned mask = 0;
+      for (int a = 0; a < 3; ++a) {
+        if (c[a] < 0 && on_boundary[2 * a]) mask |= 1u << (2 * a);
+        if (c[a] >= n[a] && on_boundary[2 * a + 1]) mask |= 1u << (2 * a + 1);
+      }
+      return mask;
+    };
+    auto first_wall = [&](unsigned mask) {
+      for (int f = 0; f < 6; ++f)
+        if ((mask >> f & 1u) && faces[f].type == BoundaryType::wall) return f;
+      return -1;
+    };
+    // 1. Ghost cells extrapolated from the interior.
+    for (int z = -g[2]; z < n[2] + g[2]; ++z)
+      for (int y = -g[1]; y < n[1] + g[1]; ++y)
+        for (int x = -g[0]; x < n[0] + g[0]; ++x) {
+          const unsigned mask = outside(x, y, z);
+          if (mask == 0 || first_wall(mask) >= 0) continue;
+          int f = 0;
+          while (!(mask >> f & 1u)) ++f;
+          const FaceSpec& spec = faces[f];
+          // Reference: one cell inward along each boundary axis (ghosts of periodic or
+          // decomposed axes stay, they hold the neighbour's state).
+          int r[3] = {x, y, z};
+          for (int a = 0; a < 3; ++a) {
+            if (mask >> (2 * a) & 1u) r[a] = 0;
+            if (mask >> (2 * a + 1) & 1u) r[a] = n[a] - 1;
+          }
+          GhostCell cell{block.index(x, y, z),
+                         block.index(r[0], r[1], r[2]),
+                         spec.type,
+                         T(spec.density),
+                         {T(spec.velocity[0]), T(spec.velocity[1]), T(spec.velocity[2])}};
+          if (spec.type == BoundaryType::velocity && spec.profile) {
+            const auto u =
+                spec.profile(double(x + block.offset()[0]), double(y + block.offset()[1]),
+                             double(z + block.offset()[2]));
+            for (int a = 0; a < 3; ++a) cell.u[a] = T(u[a]);
+          }
+          ghost_cells_.push_back(cell);
+        }
+    // 2. Bounce-back links from every non-solid interior cell into walls and solid cells.
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x) {
+          if (block.flag(x, y, z) == solid) continue;
+          for (int q = 1; q < L::Q; ++q) {
+            const int sx = x - L::c[q][0], sy = y - L::c[q][1], sz = z - L::c[q][2];
+            const unsigned mask = outside(sx, sy, sz);
+            const int wall = mask ? first_wall(mask) : -1;
+            std::array<double, 3> uw{0, 0, 0};
+            if (wall >= 0)
+              uw = faces[wall].velocity;
+            else if (mask != 0 || block.flag(sx, sy, sz) != solid)
+              continue;
+            // Ladd (1994): f_q(x) = f*_opp(q)(x) + 2 w_q rho0 c_q.u_w / cs2.
+            const double cu = L::c[q][0] * uw[0] + L::c[q][1] * uw[1] + L::c[q][2] * uw[2];
+            links_.push_back({block.index(sx, sy, sz), block.index(x, y, z), q,
+                              T(2 * L::w[q] * rho0 * cu / L::cs2)});
+          }
+        }
+  }
+
+  // Writes the boundary populations into the source buffer of `block` (post-collision state;
+  // `force` is the body force density, zero without forcing).
+  void apply(Block<L, T>& block, const T* force) const {
+    T* f = block.src_base();
+    const Index cells = block.cells();
+    for (const GhostCell& c : ghost_cells_) {
+      if (c.type == BoundaryType::outflow) {
+        for (int q = 0; q < L::Q; ++q) f[q * cells + c.ghost] = f[q * cells + c.reference];
+        continue;
+      }
+      // Non-equilibrium extrapolation (Guo, Zheng & Shi 2002, eq. 9):
+      // f_q(ghost) = f_q^eq(rho_b, u_b) + [f_q(ref) - f_q^eq(rho_ref, u_ref)].
+      T fr[L::Q], rho, j[3], u[3], eq_ref[L::Q], eq_b[L::Q];
+      for (int q = 0; q < L::Q; ++q) fr[q] = f[q * cells + c.reference];
+      cell::moments<L>(fr, rho, j);
+      cell::velocity<true>(rho, j, force, T(-1), u);
+      cell::equilibrium<L>(rho, u, eq_ref);
+      if (c.type == BoundaryType::velocity)
+        cell::equilibrium<L>(rho, c.u, eq_b);
+      else
+        cell::equilibrium<L>(c.rho, u, eq_b);
+      for (int q = 0; q < L::Q; ++q) f[q * cells + c.ghost] = eq_b[q] + fr[q] - eq_ref[q];
+    }
+    for (const Link& l : links_)
+      f[l.q * cells + l.ghost] = f[L::opp[l.q] * cells + l.fluid] + l.wall_term;
+  }
+
+  std::size_t ghost_cell_count() const { return ghost_cells_.size(); }
+  std::size_t link_count() const { return links_.size(); }
+
+ private:
+  struct GhostCell {
+    Index ghost, reference;
+    BoundaryType type;
+    T rho;
+    T u[3];
+  };
+  // The population q that fluid cell `fluid` pulls from `ghost` (a wall ghost or solid cell).
+  struct Link {
+    Index ghost, fluid;
+    int q;
+    T wall_term;
+  };
+  std::vector<GhostCell> ghost_cells_;
+  std::vector<Link> links_;
+};
+
+}  // namespace lbm
+
+#endif

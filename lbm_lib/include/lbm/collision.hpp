@@ -1,0 +1,193 @@
+// Collision physics on the Q populations of ONE cell, in lattice units (dx = dt = 1). Every
+// formula of the fluid model lives here once; the vectorised bulk sweep (kernel.hpp), the
+// boundary fills and other sweeps (IMB) call these inline functions.
+//
+// The functions are templates over the value type V of a population: the real type T for one
+// cell, or a SIMD pack of T (simd.hpp) for a line of cells; parameters stay scalar T.
+//
+// The feature set is a compile-time policy `Features<model, les, forcing>`, chosen once per run
+// from a runtime FluidConfig by `dispatch_features` (solver.hpp): nothing is tested per cell.
+#ifndef LBM_COLLISION_HPP
+#define LBM_COLLISION_HPP
+
+#include "lbm/simd.hpp"
+
+namespace lbm {
+
+enum class CollisionModel { bgk, trt };
+
+template <CollisionModel M, bool Les, bool Forcing>
+struct Features {
+  static constexpr CollisionModel model = M;
+  static constexpr bool les = Les;
+  static constexpr bool forcing = Forcing;
+};
+
+// Relaxation parameters of a run, lattice units.
+template <class T>
+struct Relaxation {
+  T tau = 1;               // BGK time, or the symmetric (viscous) TRT time
+  T magic = T(3) / 16;     // TRT Lambda = (tau+ - 1/2)(tau- - 1/2)
+  T smagorinsky = 0;       // Smagorinsky constant Cs (used when Features::les)
+  T force[3] = {0, 0, 0};  // body force density (used when Features::forcing)
+};
+
+namespace cell {
+
+// rho = sum_q f_q, j = sum_q c_q f_q.
+template <class L, class V>
+inline void moments(const V* f, V& rho, V* j) {
+  rho = f[0];
+  j[0] = j[1] = j[2] = V{};
+  static_for<1, L::Q>([&](auto q) {
+    rho += f[q];
+    add_multiple<L::c[q][0]>(j[0], f[q]);
+    add_multiple<L::c[q][1]>(j[1], f[q]);
+    add_multiple<L::c[q][2]>(j[2], f[q]);
+  });
+}
+
+// Velocity from density and momentum with the Guo half-force shift, u = (j + s F/2) / rho
+// (Guo, Zheng & Shi 2002, eq. 19): s = +1 for pre-collision populations, s = -1 for
+// post-collision ones (the collision adds F to j).
+template <bool Forcing, class V, class T>
+inline void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
+  const V inv_rho = T(1) / rho;
+  for (int a = 0; a < 3; ++a) {
+    if constexpr (Forcing)
+      u[a] = (j[a] + s * T(0.5) * force[a]) * inv_rho;
+    else
+      u[a] = j[a] * inv_rho;
+  }
+}
+
+// Second-order equilibrium f_q^eq = w_q rho (1 + c.u/cs2 + (c.u)^2/(2 cs2^2) - u.u/(2 cs2))
+// (Qian, d'Humieres & Lallemand 1992), from precomputed u.u/(2 cs2).
+template <class L, int q, class V, class T = simd::scalar_t<V>>
+inline V equilibrium(const V& rho, const V* u, const V& uu_half) {
+  constexpr double inv_cs2 = 1.0 / L::cs2;
+  const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
+  return T(L::w[q]) * rho * (T(1) + T(inv_cs2) * cu * (T(1) + T(0.5 * inv_cs2) * cu) - uu_half);
+}
+
+template <class L, class V, class T = simd::scalar_t<V>>
+inline V half_u_squared_over_cs2(const V* u) {
+  return (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * T(0.5 / L::cs2);
+}
+
+template <class L, class V>
+inline void equilibrium(const V& rho, const V* u, V* feq) {
+  const V uu_half = half_u_squared_over_cs2<L>(u);
+  static_for<0, L::Q>([&](auto q) { feq[q] = equilibrium<L, q>(rho, u, uu_half); });
+}
+
+// Smagorinsky effective relaxation time from the non-equilibrium momentum flux,
+// tau_eff = (tau0 + sqrt(tau0^2 + 18 sqrt(2) Cs^2 |Pi_neq| / rho)) / 2 (Hou, Sterling, Chen &
+// Doolen 1996, eq. 14), with Pi_neq = sum_q c_q c_q f_q - (rho cs2 I + rho u u), which equals
+// sum_q c_q c_q (f_q - f_q^eq) for the second-order equilibrium.
+template <class L, class V, class T>
+inline V smagorinsky_tau(const V* f, const V& rho, const V* u, T tau0, T cs) {
+  V pi[6] = {};  // xx yy zz xy xz yz
+  static_for<1, L::Q>([&](auto q) {
+    add_multiple<L::c[q][0] * L::c[q][0]>(pi[0], f[q]);
+    add_multiple<L::c[q][1] * L::c[q][1]>(pi[1], f[q]);
+    add_multiple<L::c[q][2] * L::c[q][2]>(pi[2], f[q]);
+    add_multiple<L::c[q][0] * L::c[q][1]>(pi[3], f[q]);
+    add_multiple<L::c[q][0] * L::c[q][2]>(pi[4], f[q]);
+    add_multiple<L::c[q][1] * L::c[q][2]>(pi[5], f[q]);
+  });
+  const V p = T(L::cs2) * rho;
+  pi[0] -= p + rho * u[0] * u[0];
+  pi[1] -= p + rho * u[1] * u[1];
+  if constexpr (L::D == 3) pi[2] -= p + rho * u[2] * u[2];
+  pi[3] -= rho * u[0] * u[1];
+  pi[4] -= rho * u[0] * u[2];
+  pi[5] -= rho * u[1] * u[2];
+  const V norm = simd::sqrt(pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] +
+                            T(2) * (pi[3] * pi[3] + pi[4] * pi[4] + pi[5] * pi[5]));
+  const T c = T(18) * T(1.4142135623730951) * cs * cs;
+  return T(0.5) * (tau0 + simd::sqrt(tau0 * tau0 + c * norm / rho));
+}
+
+// TRT antisymmetric rate from the symmetric one and the magic parameter,
+// Lambda = (tau+ - 1/2)(tau- - 1/2)  (Ginzburg, Verhaeghe & d'Humieres 2008, eq. 11).
+template <class V, class T>
+inline V trt_omega_minus(const V& omega_plus, T magic) {
+  return T(1) / (magic / (T(1) / omega_plus - T(0.5)) + T(0.5));
+}
+
+// Guo forcing source split into its parts symmetric and antisymmetric in c_q,
+// S_q = w_q [ (c_q - u)/cs2 + (c_q.u) c_q/cs2^2 ] . F  (Guo, Zheng & Shi 2002, eq. 20),
+// applied as (1 - omega/2) S_q; TRT weights the two parts with omega+ and omega-.
+template <class L, int q, class V, class T>
+inline void guo_source(const V* u, const T* force, const V& uf, V& symmetric, T& antisymmetric) {
+  constexpr double inv_cs2 = 1.0 / L::cs2;
+  const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
+  const T cf = T(L::c[q][0]) * force[0] + T(L::c[q][1]) * force[1] + T(L::c[q][2]) * force[2];
+  symmetric = T(L::w[q] * inv_cs2) * (T(inv_cs2) * cf * cu - uf);
+  antisymmetric = T(L::w[q] * inv_cs2) * cf;
+}
+
+// Relaxes pre-collision populations f (in place) toward f^eq(rho, u): BGK or TRT with optional
+// Guo forcing. `omega` is 1/tau, already Smagorinsky-corrected when LES is on. The equilibrium
+// is evaluated per direction (no array of Q equilibria kept live).
+template <class L, class F, class V, class T>
+inline void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxation<T>& p) {
+  const V uu_half = half_u_squared_over_cs2<L>(u);
+  V uf{};
+  if constexpr (F::forcing) uf = u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2];
+  if constexpr (F::model == CollisionModel::bgk) {
+    const V source_scale = T(1) - T(0.5) * omega;
+    static_for<0, L::Q>([&](auto q) {
+      f[q] += omega * (equilibrium<L, q>(rho, u, uu_half) - f[q]);
+      if constexpr (F::forcing) {
+        V sym;
+        T anti;
+        guo_source<L, q>(u, p.force, uf, sym, anti);
+        f[q] += source_scale * (sym + anti);
+      }
+    });
+  } else {
+    const V omega_minus = trt_omega_minus(omega, p.magic);
+    static_for<0, L::Q>([&](auto q) {
+      constexpr int o = L::opp[q];
+      if constexpr (o >= q) {  // each pair (q, opp q) once; q = 0 is its own opposite
+        const V eq_q = equilibrium<L, q>(rho, u, uu_half),
+                eq_o = equilibrium<L, o>(rho, u, uu_half);
+        const V f_plus = T(0.5) * (f[q] + f[o]), f_minus = T(0.5) * (f[q] - f[o]);
+        V d_plus = omega * (T(0.5) * (eq_q + eq_o) - f_plus);
+        V d_minus = omega_minus * (T(0.5) * (eq_q - eq_o) - f_minus);
+        if constexpr (F::forcing) {
+          V sym;
+          T anti;
+          guo_source<L, q>(u, p.force, uf, sym, anti);
+          d_plus += (T(1) - T(0.5) * omega) * sym;
+          d_minus += (T(1) - T(0.5) * omega_minus) * anti;
+        }
+        if constexpr (o == q) {
+          f[q] += d_plus;
+        } else {
+          f[q] += d_plus + d_minus;
+          f[o] += d_plus - d_minus;
+        }
+      }
+    });
+  }
+}
+
+// The full collision of one cell (or one pack of cells) in place: moments, velocity with the
+// Guo half-force shift, optional Smagorinsky time, relaxation.
+template <class L, class F, class V, class T>
+inline void collide(V* f, const Relaxation<T>& p) {
+  V rho, j[3], u[3];
+  moments<L>(f, rho, j);
+  velocity<F::forcing>(rho, j, p.force, T(1), u);
+  V omega = T(1) / p.tau + V{};
+  if constexpr (F::les) omega = T(1) / smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
+  relax<L, F>(f, rho, u, omega, p);
+}
+
+}  // namespace cell
+}  // namespace lbm
+
+#endif

@@ -1,0 +1,67 @@
+// Ghost-layer fill of the source buffer before each sweep: the one replaceable step of the
+// time loop that knows about neighbours. PeriodicGhostFill serves a single block; a domain
+// decomposition (MPI) implements GhostFill to exchange the faces it shares with other ranks.
+#ifndef LBM_HALO_HPP
+#define LBM_HALO_HPP
+
+#include <array>
+
+#include "lbm/block.hpp"
+
+namespace lbm {
+
+template <class L, class T>
+class GhostFill {
+ public:
+  virtual ~GhostFill() = default;
+  // Fills the ghost layers of block.src() (all Q populations) that hold neighbour state.
+  // Ghosts on non-periodic global faces are left to the boundary conditions.
+  virtual void fill(Block<L, T>& block) = 0;
+};
+
+// Copies opposite interior layers into the ghost layers of each periodic axis, x then y then z,
+// each copy spanning the ghosts of the previous axes so that edges and corners wrap too.
+template <class L, class T>
+class PeriodicGhostFill : public GhostFill<L, T> {
+ public:
+  explicit PeriodicGhostFill(std::array<bool, 3> periodic) : periodic_(periodic) {}
+
+  void fill(Block<L, T>& block) override {
+    for (int a = 0; a < L::D; ++a)
+      if (periodic_[a]) copy_axis(block, a);
+  }
+
+  // Copies layer `from` of axis `a` into layer `to` (all populations, full extent of the other
+  // axes including ghosts). Public so that a decomposition can reuse it for local wraps.
+  static void copy_layer(Block<L, T>& block, int a, int from, int to) {
+    const auto& n = block.extent();
+    const auto& g = block.ghost();
+    const int inner = a == 0 ? 1 : 0, outer = a == 2 ? 1 : 2;  // the other axes, low first
+    const Index delta = (to - from) * block.stride(a);
+    for (int q = 0; q < L::Q; ++q) {
+      T* f = block.src(q);
+      for (int j = -g[outer]; j < n[outer] + g[outer]; ++j)
+        for (int i = -g[inner]; i < n[inner] + g[inner]; ++i) {
+          int p[3];
+          p[a] = from;
+          p[inner] = i;
+          p[outer] = j;
+          const Index s = block.index(p[0], p[1], p[2]);
+          f[s + delta] = f[s];
+        }
+    }
+  }
+
+ private:
+  static void copy_axis(Block<L, T>& block, int a) {
+    const int n = block.extent()[a];
+    copy_layer(block, a, n - 1, -1);
+    copy_layer(block, a, 0, n);
+  }
+
+  std::array<bool, 3> periodic_;
+};
+
+}  // namespace lbm
+
+#endif

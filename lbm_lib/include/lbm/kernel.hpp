@@ -1,0 +1,94 @@
+// The bulk sweep: fused pull collide-stream over the fluid spans of every row,
+//   dst_q(x) = collide( src_p(x - c_p) for all p )_q,
+// two buffers, vectorised over x, full cache lines written with non-temporal stores. Traffic is
+// one read and one write of every population per cell update: 2 Q sizeof(T) bytes.
+#ifndef LBM_KERNEL_HPP
+#define LBM_KERNEL_HPP
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "lbm/block.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/simd.hpp"
+
+namespace lbm {
+
+// Per-row lists of [x0, x1) intervals of cells the bulk sweep updates (flag == fluid).
+// Rows are numbered r = y + ny * z. Built once per flag change, never per step.
+struct RowSpans {
+  struct Span {
+    int x0, x1;
+  };
+  std::vector<Index> row_begin;  // spans of row r: [row_begin[r], row_begin[r + 1])
+  std::vector<Span> spans;
+
+  template <class B>
+  void build(const B& block) {
+    const int nx = block.nx(), ny = block.ny(), nz = block.nz();
+    row_begin.assign(1, 0);
+    spans.clear();
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y) {
+        const std::uint8_t* fl = block.flags() + block.index(0, y, z);
+        for (int x = 0; x < nx;) {
+          if (fl[x] != fluid) {
+            ++x;
+            continue;
+          }
+          const int x0 = x;
+          while (x < nx && fl[x] == fluid) ++x;
+          spans.push_back({x0, x});
+        }
+        row_begin.push_back(static_cast<Index>(spans.size()));
+      }
+  }
+  Index rows() const { return static_cast<Index>(row_begin.size()) - 1; }
+};
+
+// Updates every cell listed in `spans`: reads block.src(), writes block.dst(). Does not swap.
+// Works on packs of one cache line of cells aligned to x = 0; whole lines inside a span are
+// written with non-temporal stores, the ragged ends of a span lane by lane.
+template <class L, class F, class T>
+void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<T>& p) {
+  constexpr int Q = L::Q;
+  using V = typename simd::Pack<T>::type;
+  constexpr int W = simd::Pack<T>::lanes;
+  static_assert(W == Block<L, T>::line, "a pack is one cache line of cells");
+  Index offset[Q];
+  for (int q = 0; q < Q; ++q) offset[q] = block.neighbour_offset(q);
+  const T* __restrict src = block.src_base();
+  T* __restrict dst = block.dst_base();
+  const Index cells = block.cells();
+  const int ny = block.ny();
+  const Index rows = spans.rows();
+#pragma omp parallel if (block.worth_threads())
+  {
+#pragma omp for schedule(static)
+    for (Index r = 0; r < rows; ++r) {
+      const Index row = block.index(0, static_cast<int>(r % ny), static_cast<int>(r / ny));
+      for (Index s = spans.row_begin[r]; s < spans.row_begin[r + 1]; ++s) {
+        const int x0 = spans.spans[s].x0, x1 = spans.spans[s].x1;
+        for (int x = x0 / W * W; x < x1; x += W) {
+          const Index i = row + x;
+          V f[Q];
+          static_for<0, Q>([&](auto q) { f[q] = simd::load<V>(src + q * cells + i - offset[q]); });
+          cell::collide<L, F>(f, p);
+          if (x >= x0 && x + W <= x1) {
+            static_for<0, Q>([&](auto q) { simd::stream(dst + q * cells + i, f[q]); });
+          } else {
+            const int k0 = std::max(x0 - x, 0), k1 = std::min(x1 - x, W);
+            for (int q = 0; q < Q; ++q)
+              for (int k = k0; k < k1; ++k) dst[q * cells + i + k] = f[q][k];
+          }
+        }
+      }
+    }
+    simd::store_fence();
+  }
+}
+
+}  // namespace lbm
+
+#endif

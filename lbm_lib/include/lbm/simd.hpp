@@ -1,0 +1,128 @@
+// Small compile-time and SIMD helpers for the per-cell physics (collision.hpp) and the bulk
+// sweep (kernel.hpp): compile-time loops, a 64-byte SIMD pack of T (GCC/Clang vector
+// extension), and the few operations on it that the language does not provide.
+#ifndef LBM_SIMD_HPP
+#define LBM_SIMD_HPP
+
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace lbm {
+
+// Calls f(std::integral_constant<int, i>) for i in [Begin, End): straight-line code in which
+// lattice constants indexed by i fold away.
+template <int Begin, int End, class F>
+inline void static_for(F&& f) {
+  if constexpr (Begin < End) {
+    f(std::integral_constant<int, Begin>{});
+    static_for<Begin + 1, End>(std::forward<F>(f));
+  }
+}
+
+// acc += c * v for a compile-time integer c (0, +-1 cost nothing).
+template <int C, class V>
+inline void add_multiple(V& acc, const V& v) {
+  if constexpr (C == 1)
+    acc += v;
+  else if constexpr (C == -1)
+    acc -= v;
+  else if constexpr (C != 0)
+    acc += static_cast<V>(C) * v;
+}
+
+// sum_a c_a v_a for a compile-time integer vector c.
+template <int C0, int C1, int C2, class V>
+inline V dot(const V* v) {
+  V s{};
+  add_multiple<C0>(s, v[0]);
+  add_multiple<C1>(s, v[1]);
+  add_multiple<C2>(s, v[2]);
+  return s;
+}
+
+namespace simd {
+
+// A line of cells: 64 bytes of T (8 doubles or 16 floats).
+template <class T>
+struct Pack {
+  typedef T type __attribute__((vector_size(64)));
+  static constexpr int lanes = 64 / sizeof(T);
+};
+
+// The real type of a value: T itself, or the lane type of a pack.
+template <class V, class = void>
+struct scalar {
+  using type = V;
+};
+template <class V>
+struct scalar<V, std::enable_if_t<!std::is_arithmetic_v<V>>> {
+  using type = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<V>()[0])>>;
+};
+template <class V>
+using scalar_t = typename scalar<V>::type;
+
+inline float sqrt(float v) {
+  return std::sqrt(v);
+}
+inline double sqrt(double v) {
+  return std::sqrt(v);
+}
+template <class V, class = std::enable_if_t<!std::is_arithmetic_v<V>>>
+inline V sqrt(const V& v) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) == 64 && sizeof(v[0]) == 8)
+    return reinterpret_cast<V>(_mm512_maskz_sqrt_pd(__mmask8(0xff), reinterpret_cast<__m512d>(v)));
+  else if constexpr (sizeof(V) == 64 && sizeof(v[0]) == 4)
+    return reinterpret_cast<V>(
+        _mm512_maskz_sqrt_ps(__mmask16(0xffff), reinterpret_cast<__m512>(v)));
+#endif
+  V r;
+  for (int k = 0; k < int(sizeof(V) / sizeof(v[0])); ++k) r[k] = std::sqrt(v[k]);
+  return r;
+}
+
+template <class V, class T>
+inline V load(const T* p) {
+  V v;
+  std::memcpy(&v, p, sizeof(V));
+  return v;
+}
+
+// Stores a whole pack to 64-byte aligned `p`, bypassing the caches.
+template <class V, class T>
+inline void stream(T* p, const V& v) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(T) == 8)
+    _mm512_stream_pd(reinterpret_cast<double*>(p), reinterpret_cast<const __m512d&>(v));
+  else
+    _mm512_stream_ps(reinterpret_cast<float*>(p), reinterpret_cast<const __m512&>(v));
+#elif defined(__AVX__)
+  for (int h = 0; h < 2; ++h) {
+    if constexpr (sizeof(T) == 8)
+      _mm256_stream_pd(reinterpret_cast<double*>(p) + 4 * h,
+                       reinterpret_cast<const __m256d*>(&v)[h]);
+    else
+      _mm256_stream_ps(reinterpret_cast<float*>(p) + 8 * h, reinterpret_cast<const __m256*>(&v)[h]);
+  }
+#else
+  std::memcpy(p, &v, sizeof(V));
+#endif
+}
+
+// Makes the non-temporal stores of this thread visible before a barrier.
+inline void store_fence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
+}  // namespace simd
+}  // namespace lbm
+
+#endif

@@ -1,0 +1,373 @@
+// A lattice Boltzmann fluid on one block: configuration, boundaries, time loop, macroscopic
+// fields and the instability guard. One step reads like the algorithm:
+//   ghost fill of src (periodic or halo exchange) -> boundary populations into src ->
+//   bulk collide-stream src -> dst over the fluid spans -> extra sweeps (IMB) -> swap.
+#ifndef LBM_SOLVER_HPP
+#define LBM_SOLVER_HPP
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lbm/block.hpp"
+#include "lbm/boundary.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/halo.hpp"
+#include "lbm/kernel.hpp"
+
+namespace lbm {
+
+// Runtime choice of the fluid model, lattice units.
+struct FluidConfig {
+  double tau = 1.0;  // relaxation time (TRT: the viscous tau+), > 1/2
+  CollisionModel collision = CollisionModel::bgk;
+  double magic = 3.0 / 16.0;             // TRT Lambda
+  double smagorinsky = 0.0;              // Smagorinsky Cs; 0 turns LES off
+  std::array<double, 3> force{0, 0, 0};  // body force density; all zero turns forcing off
+  double rho0 = 1.0;                     // reference density (p = cs2 (rho - rho0))
+  int guard_interval = 1000;             // steps between instability checks; 0 = never
+  double guard_max_velocity = 0.5;       // |u| above this is reported as unstable
+
+  bool les() const { return smagorinsky > 0; }
+  bool forcing() const { return force[0] != 0 || force[1] != 0 || force[2] != 0; }
+  // Kinematic viscosity nu = cs2 (tau - 1/2), cs2 = 1/3 for all lattices here.
+  double viscosity() const { return (tau - 0.5) / 3.0; }
+
+  // Throws std::invalid_argument naming the bad value.
+  void validate() const {
+    auto fail = [](const std::string& what) {
+      throw std::invalid_argument("lbm::FluidConfig: " + what);
+    };
+    if (!(tau > 0.5)) fail("tau = " + std::to_string(tau) + " must be > 0.5");
+    if (!(magic > 0)) fail("TRT magic parameter = " + std::to_string(magic) + " must be > 0");
+    if (!(smagorinsky >= 0))
+      fail("Smagorinsky constant = " + std::to_string(smagorinsky) + " must be >= 0");
+    if (!(rho0 > 0)) fail("rho0 = " + std::to_string(rho0) + " must be > 0");
+    if (guard_interval < 0)
+      fail("guard_interval = " + std::to_string(guard_interval) + " must be >= 0");
+    if (!(guard_max_velocity > 0))
+      fail("guard_max_velocity = " + std::to_string(guard_max_velocity) + " must be > 0");
+  }
+};
+
+// Calls f(Features<model, les, forcing>{}) for the feature set of `config`: the one place where
+// the runtime configuration becomes a compile-time policy.
+template <class Fn>
+decltype(auto) dispatch_features(const FluidConfig& config, Fn&& f) {
+  auto with_forcing = [&](auto model, auto les) -> decltype(auto) {
+    constexpr CollisionModel M = decltype(model)::value;
+    constexpr bool S = decltype(les)::value;
+    if (config.forcing()) return f(Features<M, S, true>{});
+    return f(Features<M, S, false>{});
+  };
+  auto with_les = [&](auto model) -> decltype(auto) {
+    if (config.les()) return with_forcing(model, std::true_type{});
+    return with_forcing(model, std::false_type{});
+  };
+  using Bgk = std::integral_constant<CollisionModel, CollisionModel::bgk>;
+  using Trt = std::integral_constant<CollisionModel, CollisionModel::trt>;
+  if (config.collision == CollisionModel::trt) return with_les(Trt{});
+  return with_les(Bgk{});
+}
+
+// Thrown by the guard: names the step and the global cell.
+class InstabilityError : public std::runtime_error {
+ public:
+  InstabilityError(long step, std::array<long, 3> cell, double rho, double speed, double limit)
+      : std::runtime_error(message(step, cell, rho, speed, limit)), step_(step), cell_(cell) {}
+  long step() const { return step_; }
+  const std::array<long, 3>& cell() const { return cell_; }
+
+ private:
+  static std::string message(long step, std::array<long, 3> c, double rho, double speed,
+                             double limit) {
+    std::ostringstream s;
+    s << "lbm: instability at step " << step << ", cell (" << c[0] << ", " << c[1] << ", " << c[2]
+      << "): rho = " << rho << ", |u| = " << speed << " (limit " << limit
+      << "); lower the velocity or raise tau / resolution";
+    return s.str();
+  }
+  long step_;
+  std::array<long, 3> cell_;
+};
+
+template <class L, class T = double>
+class Solver {
+ public:
+  using BlockType = Block<L, T>;
+  using Sweep = std::function<void(Solver&)>;
+
+  Solver(const Extent& global, const FluidConfig& config)
+      : Solver(global, config, Box{{0, 0, 0}, {global[0], global[1], global[2]}}) {}
+
+  Solver(const Extent& global, const FluidConfig& config, const Box& owned)
+      : config_(config), block_(global, owned) {
+    config_.validate();
+    relaxation_.tau = T(config_.tau);
+    relaxation_.magic = T(config_.magic);
+    relaxation_.smagorinsky = T(config_.smagorinsky);
+    for (int a = 0; a < 3; ++a) relaxation_.force[a] = T(config_.force[a]);
+    dispatch_features(config_,
+                      [&](auto features) { kernel_ = &collide_stream<L, decltype(features), T>; });
+    initialize_uniform(config_.rho0, {0, 0, 0});
+  }
+
+  // --- setup -----------------------------------------------------------------------------------
+  void set_face(Face face, const FaceSpec& spec) {
+    faces_[static_cast<int>(face)] = spec;
+    dirty_ = true;
+  }
+  // Shorthand: set_face(Face::xlo, BoundaryType::velocity, {0.05, 0, 0}); `density` is used by
+  // pressure faces, `u` by wall and velocity faces.
+  void set_face(Face face, BoundaryType type, std::array<double, 3> u = {0, 0, 0},
+                double density = 1.0) {
+    set_face(face, FaceSpec{type, u, density, {}});
+  }
+  const FaceSpecs& faces() const { return faces_; }
+
+  // Marks solid obstacle cells by a predicate on global cell coordinates (evaluated on interior
+  // cells and on ghost cells of periodic or decomposed axes; periodic coordinates wrap).
+  void set_solid(std::function<bool(long, long, long)> is_solid) {
+    solid_ = std::move(is_solid);
+    solid_dirty_ = true;
+    dirty_ = true;
+  }
+  // Call after editing block().flags() directly (e.g. marking `excluded` cells).
+  void update_flags() { dirty_ = true; }
+
+  // Replaces the periodic ghost fill, e.g. by an MPI halo exchange.
+  void set_ghost_fill(std::unique_ptr<GhostFill<L, T>> fill) {
+    ghost_fill_ = std::move(fill);
+    custom_ghost_fill_ = true;
+  }
+  // Adds a sweep run after the bulk sweep, before the swap (reads src, writes dst).
+  void add_sweep(Sweep sweep) { sweeps_.push_back(std::move(sweep)); }
+
+  // Sets every cell to the equilibrium of (rho, u) given by `init(gx, gy, gz, rho, u)`.
+  void initialize(
+      const std::function<void(long, long, long, double&, std::array<double, 3>&)>& init) {
+    const auto& n = block_.extent();
+    const auto& o = block_.offset();
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x) {
+          double rho = config_.rho0;
+          std::array<double, 3> u{0, 0, 0};
+          init(x + o[0], y + o[1], z + o[2], rho, u);
+          set_equilibrium(x, y, z, rho, u);
+        }
+    time_ = 0;
+  }
+  void initialize_uniform(double rho, std::array<double, 3> u) {
+    initialize([&](long, long, long, double& r, std::array<double, 3>& v) {
+      r = rho;
+      v = u;
+    });
+  }
+  // Sets local cell (x, y, z) to the equilibrium of (rho, u); u is the physical velocity, the
+  // stored post-collision momentum carries the half force shift.
+  void set_equilibrium(int x, int y, int z, double rho, const std::array<double, 3>& u) {
+    T uu[3], eq[L::Q];
+    for (int a = 0; a < 3; ++a) uu[a] = T(u[a] + 0.5 * relaxation_.force[a] / rho);
+    cell::equilibrium<L>(T(rho), uu, eq);
+    const Index i = block_.index(x, y, z);
+    for (int q = 0; q < L::Q; ++q) block_.src(q)[i] = eq[q];
+  }
+
+  // --- time loop ---------------------------------------------------------------------------------
+  void step() {
+    if (dirty_) prepare();
+    ghost_fill_->fill(block_);
+    boundaries_.apply(block_, relaxation_.force);
+    kernel_(block_, spans_, relaxation_);
+    for (auto& sweep : sweeps_) sweep(*this);
+    block_.swap();
+    ++time_;
+    if (config_.guard_interval > 0 && time_ % config_.guard_interval == 0) check_stability();
+  }
+  void run(long steps) {
+    for (long s = 0; s < steps; ++s) step();
+  }
+  long time_step() const { return time_; }
+
+  // --- state -------------------------------------------------------------------------------------
+  BlockType& block() { return block_; }
+  const BlockType& block() const { return block_; }
+  const FluidConfig& config() const { return config_; }
+  const Relaxation<T>& relaxation() const { return relaxation_; }
+  const RowSpans& spans() {
+    if (dirty_) prepare();
+    return spans_;
+  }
+  const Boundaries<L, T>& boundaries() {
+    if (dirty_) prepare();
+    return boundaries_;
+  }
+
+  // Density and velocity of local cell (x, y, z) from the current populations (solid: rho0, 0).
+  double density(int x, int y, int z = 0) const {
+    double rho;
+    std::array<double, 3> u;
+    macroscopic(block_.index(x, y, z), rho, u);
+    return rho;
+  }
+  std::array<double, 3> velocity(int x, int y, int z = 0) const {
+    double rho;
+    std::array<double, 3> u;
+    macroscopic(block_.index(x, y, z), rho, u);
+    return u;
+  }
+  // p = cs2 (rho - rho0), lattice units.
+  double pressure(int x, int y, int z = 0) const {
+    return L::cs2 * (density(x, y, z) - config_.rho0);
+  }
+  // Interior fields, x fastest: rho[nx*ny*nz] and u[3*nx*ny*nz] (components interleaved).
+  void fields(std::vector<T>& rho, std::vector<T>& u) const {
+    const auto& n = block_.extent();
+    const Index count = Index(n[0]) * n[1] * n[2];
+    rho.resize(count);
+    u.resize(3 * count);
+#pragma omp parallel for schedule(static) if (block_.worth_threads())
+    for (Index r = 0; r < Index(n[1]) * n[2]; ++r) {
+      const int y = int(r % n[1]), z = int(r / n[1]);
+      for (int x = 0; x < n[0]; ++x) {
+        double d;
+        std::array<double, 3> v;
+        macroscopic(block_.index(x, y, z), d, v);
+        const Index c = r * n[0] + x;
+        rho[c] = T(d);
+        for (int a = 0; a < 3; ++a) u[3 * c + a] = T(v[a]);
+      }
+    }
+  }
+  // Sums over non-solid interior cells of rho and of rho u.
+  double mass() const {
+    return sums()[0];
+  }
+  std::array<double, 3> momentum() const {
+    const auto s = sums();
+    return {s[1], s[2], s[3]};
+  }
+
+  // Throws InstabilityError for the first non-solid cell whose density is not finite and
+  // positive or whose speed exceeds config().guard_max_velocity.
+  void check_stability() const {
+    const auto& n = block_.extent();
+    const double limit = config_.guard_max_velocity;
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x) {
+          const Index i = block_.index(x, y, z);
+          if (block_.flags()[i] == solid) continue;
+          double rho;
+          std::array<double, 3> u;
+          macroscopic(i, rho, u);
+          const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+          if (!(std::isfinite(rho) && rho > 0 && speed <= limit))
+            throw InstabilityError(
+                time_, {x + block_.offset()[0], y + block_.offset()[1], z + block_.offset()[2]},
+                rho, speed, limit);
+        }
+  }
+
+ private:
+  void macroscopic(Index i, double& rho, std::array<double, 3>& u) const {
+    if (block_.flags()[i] == solid) {
+      rho = config_.rho0;
+      u = {0, 0, 0};
+      return;
+    }
+    T f[L::Q], r, j[3], v[3];
+    for (int q = 0; q < L::Q; ++q) f[q] = block_.src(q)[i];
+    cell::moments<L>(f, r, j);
+    cell::velocity<true>(r, j, relaxation_.force, T(-1), v);
+    rho = r;
+    u = {double(v[0]), double(v[1]), double(v[2])};
+  }
+
+  std::array<double, 4> sums() const {
+    const auto& n = block_.extent();
+    double m = 0, px = 0, py = 0, pz = 0;
+#pragma omp parallel for schedule(static) reduction(+ : m, px, py, pz) if (block_.worth_threads())
+    for (Index r = 0; r < Index(n[1]) * n[2]; ++r)
+      for (int x = 0; x < n[0]; ++x) {
+        const Index i = block_.index(x, int(r % n[1]), int(r / n[1]));
+        if (block_.flags()[i] == solid) continue;
+        double rho;
+        std::array<double, 3> u;
+        macroscopic(i, rho, u);
+        m += rho;
+        px += rho * u[0];
+        py += rho * u[1];
+        pz += rho * u[2];
+      }
+    return {m, px, py, pz};
+  }
+
+  // Applies the solid predicate, rebuilds the fluid spans, boundary lists and ghost fill.
+  void prepare() {
+    validate(faces_, L::D);
+    if (solid_dirty_) mark_solid();
+    spans_.build(block_);
+    boundaries_.build(block_, faces_, T(config_.rho0));
+    if (!custom_ghost_fill_) {
+      std::array<bool, 3> periodic;
+      for (int a = 0; a < 3; ++a) periodic[a] = faces_[2 * a].type == BoundaryType::periodic;
+      ghost_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(periodic);
+    }
+    dirty_ = false;
+  }
+
+  void mark_solid() {
+    const auto& n = block_.extent();
+    const auto& g = block_.ghost();
+    const auto& o = block_.offset();
+    const auto& global = block_.global_size();
+    std::uint8_t* flags = block_.flags();
+    for (int z = -g[2]; z < n[2] + g[2]; ++z)
+      for (int y = -g[1]; y < n[1] + g[1]; ++y)
+        for (int x = -g[0]; x < n[0] + g[0]; ++x) {
+          long c[3] = {x + o[0], y + o[1], z + o[2]};
+          bool outside_lattice = false;
+          for (int a = 0; a < 3; ++a) {
+            if (c[a] >= 0 && c[a] < global[a]) continue;
+            if (faces_[2 * a].type == BoundaryType::periodic)
+              c[a] = (c[a] + global[a]) % global[a];
+            else
+              outside_lattice = true;
+          }
+          std::uint8_t& flag = flags[block_.index(x, y, z)];
+          const bool is_solid = !outside_lattice && solid_ && solid_(c[0], c[1], c[2]);
+          if (is_solid)
+            flag = solid;
+          else if (flag == solid)
+            flag = fluid;
+        }
+    solid_dirty_ = false;
+  }
+
+  FluidConfig config_;
+  Relaxation<T> relaxation_;
+  BlockType block_;
+  FaceSpecs faces_{};
+  std::function<bool(long, long, long)> solid_;
+  RowSpans spans_;
+  Boundaries<L, T> boundaries_;
+  std::unique_ptr<GhostFill<L, T>> ghost_fill_;
+  bool custom_ghost_fill_ = false;
+  std::vector<Sweep> sweeps_;
+  void (*kernel_)(BlockType&, const RowSpans&, const Relaxation<T>&) = nullptr;
+  bool dirty_ = true;
+  bool solid_dirty_ = false;
+  long time_ = 0;
+};
+
+}  // namespace lbm
+
+#endif

@@ -1,0 +1,305 @@
+// Unit tests of the lbm core: lattices, block layout, per-cell collision invariants, the vector
+// kernel against the scalar collision, conservation in a periodic box, guard, units, errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "lbm/lbm.hpp"
+#include "validation_result.hpp"
+
+namespace {
+
+using lbm::CollisionModel;
+using lbm::Face;
+
+template <class L>
+void expect_lattice_isotropy() {
+  double w = 0, c2[3][3] = {};
+  for (int q = 0; q < L::Q; ++q) {
+    w += L::w[q];
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(L::c[L::opp[q]][a], -L::c[q][a]) << L::name << " q=" << q;
+      for (int b = 0; b < 3; ++b) c2[a][b] += L::w[q] * L::c[q][a] * L::c[q][b];
+    }
+  }
+  EXPECT_NEAR(w, 1.0, 1e-15) << L::name;
+  for (int a = 0; a < L::D; ++a)
+    for (int b = 0; b < L::D; ++b) EXPECT_NEAR(c2[a][b], a == b ? L::cs2 : 0.0, 1e-15);
+}
+
+TEST(Lattice, WeightsOppositesAndSecondMoment) {
+  expect_lattice_isotropy<lbm::D2Q9>();
+  expect_lattice_isotropy<lbm::D3Q19>();
+  expect_lattice_isotropy<lbm::D3Q27>();
+}
+
+TEST(Block, AlignedPaddedLayoutWithGhosts) {
+  lbm::Block<lbm::D3Q19, double> b({64, 32, 16});
+  for (int q = 0; q < 19; ++q)
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.src(q) + b.index(0, 0, 0)) % 64, 0u);
+  EXPECT_EQ(b.index(1, 0, 0) - b.index(0, 0, 0), 1);
+  EXPECT_GE(b.index(-1, -1, -1), 0);
+  EXPECT_LT(b.index(64, 32, 16), b.cells());
+  for (int a = 1; a < 3; ++a) EXPECT_NE(b.stride(a) * 8 % 128, 0) << "axis " << a;
+  EXPECT_NE(b.cells() * 8 % 128, 0);
+  // A 2D block has no z ghosts and refuses nz != 1.
+  lbm::Block<lbm::D2Q9, float> b2({1024, 1024, 1});
+  EXPECT_EQ(b2.ghost()[2], 0);
+  EXPECT_NE(b2.stride(1) * 4 % 128, 0);
+  EXPECT_THROW((lbm::Block<lbm::D2Q9, double>({8, 8, 2})), std::invalid_argument);
+}
+
+TEST(Block, OwnedRangeGivesOffset) {
+  lbm::Block<lbm::D3Q19, double> b({40, 30, 20}, lbm::Box{{10, 0, 5}, {30, 30, 20}});
+  EXPECT_EQ(b.nx(), 20);
+  EXPECT_EQ(b.nz(), 15);
+  EXPECT_EQ(b.offset()[0], 10);
+  EXPECT_EQ(b.offset()[2], 5);
+  EXPECT_THROW((lbm::Block<lbm::D3Q19, double>({40, 30, 20}, lbm::Box{{0, 0, 0}, {41, 30, 20}})),
+               std::invalid_argument);
+}
+
+// Random populations near equilibrium for one cell.
+template <class L>
+void random_cell(std::mt19937& gen, double* f) {
+  std::uniform_real_distribution<double> d(-0.01, 0.01);
+  const double u[3] = {d(gen) * 5, d(gen) * 5, L::D == 3 ? d(gen) * 5 : 0.0};
+  lbm::cell::equilibrium<L>(1.0 + d(gen), u, f);
+  for (int q = 0; q < L::Q; ++q) f[q] *= 1 + d(gen);
+}
+
+// One collision conserves mass and adds exactly F to the momentum.
+template <class L, class F>
+void expect_collision_invariants() {
+  std::mt19937 gen(7);
+  lbm::Relaxation<double> p;
+  p.tau = 0.7;
+  p.smagorinsky = 0.15;
+  p.force[0] = 2e-5;
+  p.force[1] = -1e-5;
+  for (int trial = 0; trial < 20; ++trial) {
+    double f[L::Q], rho0, j0[3], rho1, j1[3];
+    random_cell<L>(gen, f);
+    lbm::cell::moments<L>(f, rho0, j0);
+    lbm::cell::collide<L, F>(f, p);
+    lbm::cell::moments<L>(f, rho1, j1);
+    EXPECT_NEAR(rho1, rho0, 1e-15);
+    for (int a = 0; a < L::D; ++a)
+      EXPECT_NEAR(j1[a] - j0[a], F::forcing ? p.force[a] : 0.0, 1e-16) << "axis " << a;
+  }
+}
+
+TEST(Collision, ConservesMassAndAddsForce) {
+  using lbm::Features;
+  expect_collision_invariants<lbm::D2Q9, Features<CollisionModel::bgk, false, false>>();
+  expect_collision_invariants<lbm::D2Q9, Features<CollisionModel::bgk, true, true>>();
+  expect_collision_invariants<lbm::D2Q9, Features<CollisionModel::trt, false, true>>();
+  expect_collision_invariants<lbm::D3Q19, Features<CollisionModel::trt, true, true>>();
+  expect_collision_invariants<lbm::D3Q27, Features<CollisionModel::trt, true, false>>();
+}
+
+TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
+  const double u[3] = {0.05, -0.02, 0.01};
+  double feq[19];
+  lbm::cell::equilibrium<lbm::D3Q19>(1.02, u, feq);
+  EXPECT_DOUBLE_EQ(lbm::cell::smagorinsky_tau<lbm::D3Q19>(feq, 1.02, u, 0.6, 0.17), 0.6);
+  double f[19];
+  for (int q = 0; q < 19; ++q) f[q] = feq[q];
+  lbm::Relaxation<double> p;
+  p.tau = 0.6;
+  lbm::cell::collide<lbm::D3Q19, lbm::Features<CollisionModel::trt, false, false>>(f, p);
+  for (int q = 0; q < 19; ++q) EXPECT_NEAR(f[q], feq[q], 1e-15);
+}
+
+// The vectorised sweep gives the same numbers as the scalar per-cell collision.
+template <class F, class T>
+void expect_kernel_matches_scalar() {
+  using L = lbm::D3Q19;
+  lbm::Block<L, T> b({21, 5, 4});  // ragged rows: head/tail lanes and whole lines
+  std::mt19937 gen(3);
+  for (int z = -1; z <= 4; ++z)
+    for (int y = -1; y <= 5; ++y)
+      for (int x = -1; x <= 21; ++x) {
+        double f[L::Q];
+        random_cell<L>(gen, f);
+        for (int q = 0; q < L::Q; ++q) b.src(q)[b.index(x, y, z)] = T(f[q]);
+      }
+  b.flags()[b.index(7, 2, 1)] = lbm::excluded;  // split one row into two spans
+  lbm::RowSpans spans;
+  spans.build(b);
+  lbm::Relaxation<T> p;
+  p.tau = T(0.62);
+  p.smagorinsky = T(0.12);
+  p.force[2] = T(1e-5);
+  for (int q = 0; q < L::Q; ++q) b.dst(q)[b.index(7, 2, 1)] = T(-1);
+  lbm::collide_stream<L, F>(b, spans, p);
+  const T tol = sizeof(T) == 8 ? T(1e-15) : T(2e-7);
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 21; ++x) {
+        const lbm::Index i = b.index(x, y, z);
+        T f[L::Q];
+        for (int q = 0; q < L::Q; ++q) f[q] = b.src(q)[i - b.neighbour_offset(q)];
+        lbm::cell::collide<L, F>(f, p);
+        const bool skipped = x == 7 && y == 2 && z == 1;
+        for (int q = 0; q < L::Q; ++q)
+          ASSERT_NEAR(b.dst(q)[i], skipped ? T(-1) : f[q], tol) << x << " " << y << " " << z;
+      }
+}
+
+TEST(Kernel, VectorSweepMatchesScalarCollisionAndSkipsExcluded) {
+  using lbm::Features;
+  expect_kernel_matches_scalar<Features<CollisionModel::bgk, false, false>, double>();
+  expect_kernel_matches_scalar<Features<CollisionModel::trt, true, true>, double>();
+  expect_kernel_matches_scalar<Features<CollisionModel::bgk, true, true>, float>();
+}
+
+// Closed periodic box: mass conserved to round-off; momentum conserved, or grows by exactly
+// N F per step with forcing.
+template <class L>
+void mass_momentum_case(CollisionModel model, bool les, bool forcing, double& mass_error,
+                        double& momentum_error) {
+  lbm::FluidConfig c;
+  c.tau = 0.56;
+  c.collision = model;
+  c.smagorinsky = les ? 0.15 : 0.0;
+  if (forcing) c.force = {1e-5, -2e-5, L::D == 3 ? 3e-6 : 0.0};
+  const lbm::Extent n = L::D == 2 ? lbm::Extent{24, 20, 1} : lbm::Extent{12, 10, 8};
+  lbm::Solver<L> s(n, c);
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> d(-0.02, 0.02);
+  s.initialize([&](long, long, long, double& rho, std::array<double, 3>& u) {
+    rho = 1 + d(gen);
+    u = {d(gen), d(gen), L::D == 3 ? d(gen) : 0.0};
+  });
+  const double m0 = s.mass();
+  const auto p0 = s.momentum();
+  const int steps = 200;
+  s.run(steps);
+  const double cells = double(n[0]) * n[1] * n[2];
+  mass_error = std::fabs(s.mass() - m0) / m0;
+  momentum_error = 0;
+  const auto p1 = s.momentum();
+  for (int a = 0; a < 3; ++a)
+    momentum_error =
+        std::max(momentum_error, std::fabs(p1[a] - p0[a] - steps * cells * c.force[a]) / cells);
+}
+
+TEST(Conservation, PeriodicBoxMassAndMomentum) {
+  bplbm::Stopwatch clock;
+  double worst_mass = 0, worst_momentum = 0;
+  for (CollisionModel m : {CollisionModel::bgk, CollisionModel::trt})
+    for (bool les : {false, true})
+      for (bool forcing : {false, true}) {
+        double em, ep;
+        mass_momentum_case<lbm::D2Q9>(m, les, forcing, em, ep);
+        worst_mass = std::max(worst_mass, em);
+        worst_momentum = std::max(worst_momentum, ep);
+        mass_momentum_case<lbm::D3Q19>(m, les, forcing, em, ep);
+        worst_mass = std::max(worst_mass, em);
+        worst_momentum = std::max(worst_momentum, ep);
+      }
+  const auto extra = bplbm::JsonLine()
+                         .add("source", "exact conservation of the LBM collision")
+                         .add("lattices", "D2Q9 24x20, D3Q19 12x10x8; BGK/TRT x LES x forcing")
+                         .add("steps", 200);
+  EXPECT_TRUE(bplbm::report_absolute("mass_conservation", "relative_mass_change", worst_mass, 0,
+                                     1e-13, clock.seconds(), extra));
+  EXPECT_TRUE(bplbm::report_absolute("mass_conservation", "momentum_minus_impulse_per_cell",
+                                     worst_momentum, 0, 1e-14, clock.seconds(), extra));
+}
+
+TEST(Guard, NamesStepAndGlobalCell) {
+  lbm::FluidConfig c;
+  c.guard_interval = 5;
+  c.guard_max_velocity = 0.3;
+  // A block owning x in [16, 32) of a 32 x 16 lattice moving at 0.4 > 0.3: reported at the
+  // first check, step 5, for its first cell in global indices.
+  lbm::Solver<lbm::D2Q9> s({32, 16, 1}, c, lbm::Box{{16, 0, 0}, {32, 16, 1}});
+  s.initialize_uniform(1.0, {0.4, 0, 0});
+  try {
+    s.run(10);
+    FAIL() << "no instability reported";
+  } catch (const lbm::InstabilityError& e) {
+    EXPECT_EQ(e.step(), 5);
+    EXPECT_EQ(e.cell()[0], 16);
+    EXPECT_NE(std::string(e.what()).find("step 5"), std::string::npos) << e.what();
+  }
+  lbm::Solver<lbm::D2Q9> nan_case({8, 8, 1}, c);
+  nan_case.block().src(0)[nan_case.block().index(2, 6)] = std::nan("");
+  try {
+    nan_case.check_stability();
+    FAIL() << "NaN not reported";
+  } catch (const lbm::InstabilityError& e) {
+    EXPECT_EQ(e.cell()[0], 2);
+    EXPECT_EQ(e.cell()[1], 6);
+  }
+}
+
+TEST(Config, BadValuesAreRejectedWithTheirName) {
+  lbm::FluidConfig c;
+  c.tau = 0.5;
+  try {
+    lbm::Solver<lbm::D2Q9> s({8, 8, 1}, c);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tau"), std::string::npos);
+  }
+  lbm::Solver<lbm::D2Q9> s({8, 8, 1}, lbm::FluidConfig{});
+  s.set_face(Face::xlo, lbm::BoundaryType::wall);
+  EXPECT_THROW(s.step(), std::invalid_argument);  // xhi still periodic
+  lbm::Solver<lbm::D2Q9> s2({8, 8, 1}, lbm::FluidConfig{});
+  s2.set_face(Face::zlo, lbm::BoundaryType::wall);
+  s2.set_face(Face::zhi, lbm::BoundaryType::wall);
+  EXPECT_THROW(s2.step(), std::invalid_argument);  // 2D has no z faces
+}
+
+TEST(Units, ConversionsSummaryAndErrors) {
+  // Water, dx = 1 mm, tau = 0.8: nu_lattice = 0.1, dt = 0.1 dx^2 / nu = 0.1 s.
+  const auto u = lbm::Units::from_tau(1e-3, 1e-6, 1000, 0.8);
+  EXPECT_NEAR(u.dt(), 0.1, 1e-12);
+  EXPECT_NEAR(u.lattice_viscosity(), 0.1, 1e-12);
+  EXPECT_NEAR(u.velocity_factor(), 1e-2, 1e-14);
+  EXPECT_NEAR(u.to_lattice_velocity(1e-3), 0.1, 1e-12);
+  EXPECT_NEAR(u.pressure_factor(), 1000 * 1e-6 / 1e-2, 1e-12);
+  EXPECT_NEAR(u.force_factor(3), 1000 * 1e-12 / 1e-2, 1e-20);
+  const auto v = lbm::Units::from_time_step(1e-3, 1e-6, 1000, 0.1);
+  EXPECT_NEAR(v.tau(), 0.8, 1e-12);
+  EXPECT_NEAR(u.reynolds(0.01, 0.02), 200, 1e-9);
+  EXPECT_TRUE(u.warnings(1e-4, false).empty());
+  EXPECT_EQ(u.warnings(2e-3, true).size(), 1u);  // Ma = 0.2 / sqrt(1/3) > 0.1
+  const auto low = lbm::Units::from_tau(1e-3, 1e-6, 1000, 0.51);
+  EXPECT_EQ(low.warnings(1e-5, false).size(), 1u);
+  EXPECT_TRUE(low.warnings(1e-5, true).empty());
+  EXPECT_NE(u.summary(1e-3, 0.02, false).find("tau = 0.8"), std::string::npos);
+  EXPECT_THROW(lbm::Units::from_tau(1e-3, 1e-6, 1000, 0.5), std::invalid_argument);
+  EXPECT_THROW(lbm::Units::from_time_step(-1, 1e-6, 1000, 0.1), std::invalid_argument);
+}
+
+// float and double runs of the same flow agree to float precision.
+TEST(Precision, FloatMatchesDouble) {
+  lbm::FluidConfig c;
+  c.tau = 0.8;
+  c.collision = CollisionModel::trt;
+  c.force = {1e-5, 0, 0};
+  lbm::Solver<lbm::D3Q19, double> d({8, 12, 6}, c);
+  lbm::Solver<lbm::D3Q19, float> f({8, 12, 6}, c);
+  for (auto face : {Face::ylo, Face::yhi}) {
+    d.set_face(face, lbm::BoundaryType::wall);
+    f.set_face(face, lbm::BoundaryType::wall);
+  }
+  d.run(500);
+  f.run(500);
+  double worst = 0, scale = 0;
+  for (int y = 0; y < 12; ++y) {
+    scale = std::max(scale, std::fabs(d.velocity(4, y, 3)[0]));
+    worst = std::max(worst, std::fabs(d.velocity(4, y, 3)[0] - f.velocity(4, y, 3)[0]));
+  }
+  // Round-off of the populations (~1e-7 relative to rho = 1) relative to u ~ 1e-3.
+  EXPECT_LT(worst / scale, 1e-3);
+  EXPECT_GT(scale, 1e-4);
+}
+
+}  // namespace
