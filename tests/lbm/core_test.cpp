@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <random>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "lbm/lbm.hpp"
 #include "validation_result.hpp"
 
@@ -300,6 +304,42 @@ TEST(Precision, FloatMatchesDouble) {
   // Round-off of the populations (~1e-7 relative to rho = 1) relative to u ~ 1e-3.
   EXPECT_LT(worst / scale, 1e-3);
   EXPECT_GT(scale, 1e-4);
+}
+
+// The OpenMP sweep over rows gives bitwise the same state as one thread (no reductions in a
+// step; the block is large enough to run threaded).
+TEST(Threads, ThreadedStepsMatchSerialBitwise) {
+#ifdef _OPENMP
+  lbm::FluidConfig c;
+  c.tau = 0.6;
+  c.collision = CollisionModel::trt;
+  c.smagorinsky = 0.1;
+  c.force = {1e-5, 0, 0};
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    auto s = std::make_unique<lbm::Solver<lbm::D3Q19>>(lbm::Extent{40, 32, 30}, c);
+    s->set_face(Face::ylo, lbm::BoundaryType::wall);
+    s->set_face(Face::yhi, lbm::BoundaryType::wall, {0.05, 0, 0});
+    s->set_solid([](long x, long y, long z) {
+      return (x - 20) * (x - 20) + (y - 16) * (y - 16) + (z - 15) * (z - 15) < 25;
+    });
+    EXPECT_TRUE(s->block().worth_threads());
+    s->run(20);
+    return s;
+  };
+  const auto serial = run(1);
+  const auto threaded = run(2);
+  omp_set_num_threads(1);
+  for (int z = 0; z < 30; ++z)
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 40; ++x)
+        for (int q = 0; q < 19; ++q) {
+          const lbm::Index i = serial->block().index(x, y, z);
+          ASSERT_EQ(serial->block().src(q)[i], threaded->block().src(q)[i]);
+        }
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
 }
 
 }  // namespace
