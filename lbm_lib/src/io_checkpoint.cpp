@@ -77,25 +77,43 @@ std::int64_t payload_bytes(const CheckpointHeader& h) {
 // Global position (for the checksum) of population q at owned cell (i, j, k) of `box`.
 struct GlobalIndex {
   std::array<int, 3> n;
-  std::uint64_t operator()(int q, const mpi::Box& box, int i, int j, int k) const {
+  std::uint64_t operator()(int q, const Box& box, int i, int j, int k) const {
     const std::uint64_t x = box.lo[0] + i, y = box.lo[1] + j, z = box.lo[2] + k;
     return std::uint64_t(q) * std::uint64_t(cells_of(n)) + x + n[0] * (y + n[1] * z);
   }
 };
 
-// Copies population q over `box` between the block (view) and a contiguous buffer (box
-// order), returning the checksum of the copied values.
-template <typename T, typename View, typename Copy>
-std::uint64_t for_box(const View& view, const mpi::Box& box, const GlobalIndex& global, int q,
-                      T* buffer, Copy copy) {
-  const int nx = box.extent(0), ny = box.extent(1), nz = box.extent(2);
+// Packs population q of the block over `box` into a contiguous buffer (box order), stateless
+// cells as 0, and returns the checksum of the packed values.
+template <typename T>
+std::uint64_t pack(const PopulationView<const T>& view, const Box& box, const GlobalIndex& global,
+                   int q, T* buffer) {
   std::uint64_t sum = 0;
   std::size_t b = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j) {
-      auto* row = view.data + q * view.stride_q + j * view.stride_y + k * view.stride_z;
-      for (int i = 0; i < nx; ++i, ++b) {
-        copy(row[i], buffer[b]);
+  for (int k = 0; k < mpi::extent(box, 2); ++k)
+    for (int j = 0; j < mpi::extent(box, 1); ++j) {
+      const std::int64_t row = j * view.stride_y + k * view.stride_z;
+      const T* f = view.data + q * view.stride_q + row;
+      const std::uint8_t* flags = view.flags ? view.flags + row : nullptr;
+      for (int i = 0; i < mpi::extent(box, 0); ++i, ++b) {
+        buffer[b] = flags && flags[i] == view.stateless ? T(0) : f[i];
+        sum += keyed(bits_of(buffer[b]), global(q, box, i, j, k));
+      }
+    }
+  return sum;
+}
+
+// Unpacks a buffer filled by pack() into population q of the block; returns its checksum.
+template <typename T>
+std::uint64_t unpack(const PopulationView<T>& view, const Box& box, const GlobalIndex& global,
+                     int q, const T* buffer) {
+  std::uint64_t sum = 0;
+  std::size_t b = 0;
+  for (int k = 0; k < mpi::extent(box, 2); ++k)
+    for (int j = 0; j < mpi::extent(box, 1); ++j) {
+      T* f = view.data + q * view.stride_q + j * view.stride_y + k * view.stride_z;
+      for (int i = 0; i < mpi::extent(box, 0); ++i, ++b) {
+        f[i] = buffer[b];
         sum += keyed(bits_of(buffer[b]), global(q, box, i, j, k));
       }
     }
@@ -159,7 +177,7 @@ class CheckpointFile {
 
   // Population q of this rank's box, contiguous in `buffer`.
   template <typename T>
-  void transfer_box(int q, const std::array<int, 3>& global, const mpi::Box& box, T* buffer,
+  void transfer_box(int q, const std::array<int, 3>& global, const Box& box, T* buffer,
                     bool write) {
     const std::int64_t offset = kCheckpointHeaderBytes + q * cells_of(global) * sizeof(T);
 #ifdef LBM_WITH_MPI
@@ -167,16 +185,17 @@ class CheckpointFile {
       const MPI_Datatype type = sizeof(T) == 8 ? MPI_DOUBLE : MPI_FLOAT;
       // MPI subarrays are C order: z slowest, x fastest.
       int sizes[3] = {global[2], global[1], global[0]};
-      int subsizes[3] = {box.extent(2), box.extent(1), box.extent(0)};
-      int starts[3] = {box.lo[2], box.lo[1], box.lo[0]};
+      int subsizes[3] = {mpi::extent(box, 2), mpi::extent(box, 1), mpi::extent(box, 0)};
+      int starts[3] = {int(box.lo[2]), int(box.lo[1]), int(box.lo[0])};
       MPI_Datatype view;
       MPI_Type_create_subarray(3, sizes, subsizes, starts, MPI_ORDER_C, type, &view);
       MPI_Type_commit(&view);
       int status = MPI_File_set_view(file_, offset, type, view, "native", MPI_INFO_NULL);
       if (status == MPI_SUCCESS)
-        status = write
-                     ? MPI_File_write_all(file_, buffer, int(box.cells()), type, MPI_STATUS_IGNORE)
-                     : MPI_File_read_all(file_, buffer, int(box.cells()), type, MPI_STATUS_IGNORE);
+        status = write ? MPI_File_write_all(file_, buffer, int(mpi::cell_count(box)), type,
+                                            MPI_STATUS_IGNORE)
+                       : MPI_File_read_all(file_, buffer, int(mpi::cell_count(box)), type,
+                                           MPI_STATUS_IGNORE);
       MPI_Type_free(&view);
       if (status != MPI_SUCCESS) fail_mpi(write ? "cannot write" : "cannot read", status);
       return;
@@ -184,7 +203,8 @@ class CheckpointFile {
 #endif
     (void)global;
     if (!error_.empty()) return;
-    const std::size_t n = std::size_t(box.cells());  // one rank: its box is the whole lattice
+    const std::size_t n =
+        std::size_t(mpi::cell_count(box));  // one rank: its box is the whole lattice
     if (std::fseek(stream_, long(offset), SEEK_SET) != 0 ||
         (write ? std::fwrite(buffer, sizeof(T), n, stream_)
                : std::fread(buffer, sizeof(T), n, stream_)) != n)
@@ -344,17 +364,16 @@ void write_checkpoint(const mpi::Communicator& comm, const std::string& path,
                       PopulationView<const T> populations) {
   check_header<T>(comm, decomposition, header, "write_checkpoint");
   const std::string temporary = path + ".tmp";
-  const mpi::Box box = decomposition.box(comm.rank());
+  const Box box = decomposition.box(comm.rank());
   const GlobalIndex global{header.global_size};
   std::uint64_t checksum = 0;
   std::string error;
   {
     CheckpointFile file(comm, temporary, true);
     comm.throw_if_any_failed(file.error());
-    std::vector<T> buffer(std::size_t(box.cells()));
+    std::vector<T> buffer(std::size_t(mpi::cell_count(box)));
     for (int q = 0; q < header.q; ++q) {
-      checksum += for_box(populations, box, global, q, buffer.data(),
-                          [](const T& from, T& to) { to = from; });
+      checksum += pack(populations, box, global, q, buffer.data());
       file.transfer_box(q, header.global_size, box, buffer.data(), true);
     }
     RawHeader raw = encode(header);
@@ -392,14 +411,13 @@ CheckpointHeader read_checkpoint(const mpi::Communicator& comm, const std::strin
   comm.throw_if_any_failed(file.error());
   comm.throw_if_any_failed(mismatch(path, raw, bytes, expected));
 
-  const mpi::Box box = decomposition.box(comm.rank());
+  const Box box = decomposition.box(comm.rank());
   const GlobalIndex global{expected.global_size};
-  std::vector<T> buffer(std::size_t(box.cells()));
+  std::vector<T> buffer(std::size_t(mpi::cell_count(box)));
   std::uint64_t checksum = 0;
   for (int q = 0; q < expected.q; ++q) {
     file.transfer_box(q, expected.global_size, box, buffer.data(), false);
-    checksum += for_box(populations, box, global, q, buffer.data(),
-                        [](T& to, const T& from) { to = from; });
+    checksum += unpack(populations, box, global, q, buffer.data());
   }
   file.close();
   comm.throw_if_any_failed(file.error());

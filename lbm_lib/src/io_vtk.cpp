@@ -39,18 +39,19 @@ void check_field(const FieldView& field) {
 }
 
 // The field's values over `box`, tuple-interleaved as VTK stores them (x innermost).
-std::vector<double> interleave(const FieldView& field, const mpi::Box& box) {
-  const int nx = box.extent(0), ny = box.extent(1), nz = box.extent(2);
-  const std::int64_t sy = field.stride_y ? field.stride_y : nx;
-  const std::int64_t sz = field.stride_z ? field.stride_z : std::int64_t(nx) * ny;
+std::vector<double> interleave(const FieldView& field, const Box& box) {
+  const int nx = mpi::extent(box, 0), ny = mpi::extent(box, 1), nz = mpi::extent(box, 2);
+  const std::int64_t sx = field.stride_x;
+  const std::int64_t sy = field.stride_y ? field.stride_y : nx * sx;
+  const std::int64_t sz = field.stride_z ? field.stride_z : std::int64_t(nx) * ny * sx;
   const int stored = int(field.components.size()), written = file_components(field);
-  std::vector<double> tuples(std::size_t(box.cells()) * written, 0.0);
+  std::vector<double> tuples(std::size_t(mpi::cell_count(box)) * written, 0.0);
   std::size_t t = 0;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i, ++t)
         for (int c = 0; c < stored; ++c)
-          tuples[t * written + c] = field.components[c][i + j * sy + k * sz];
+          tuples[t * written + c] = field.components[c][i * sx + j * sy + k * sz];
   return tuples;
 }
 
@@ -59,8 +60,9 @@ bool is_2d(const std::array<int, 3>& global_size) {
 }
 
 // VTK point extent of the cells in `box` (each lattice node is a cell).
-std::array<int, 6> point_extent(const mpi::Box& box, bool two_d) {
-  return {box.lo[0], box.hi[0], box.lo[1], box.hi[1], box.lo[2], two_d ? box.lo[2] : box.hi[2]};
+std::array<int, 6> point_extent(const Box& box, bool two_d) {
+  return {int(box.lo[0]), int(box.hi[0]), int(box.lo[1]),
+          int(box.hi[1]), int(box.lo[2]), int(two_d ? box.lo[2] : box.hi[2])};
 }
 
 // Origin of the image: node (0,0,0) minus half a spacing, so cells are centred on nodes.
@@ -85,7 +87,7 @@ std::string join_numbers(const std::array<int, 6>& v) {
 // Encodes an image of `box` holding `arrays` (already interleaved, in field order) as a
 // binary (raw appended), zlib-compressed .vti document.
 std::string encode_vti(const std::vector<FieldView>& fields,
-                       const std::vector<std::vector<double>>& arrays, const mpi::Box& box,
+                       const std::vector<std::vector<double>>& arrays, const Box& box,
                        const VtkGeometry& geometry, bool two_d) {
   vtkNew<vtkImageData> image;
   const auto extent = point_extent(box, two_d);
@@ -97,7 +99,7 @@ std::string encode_vti(const std::vector<FieldView>& fields,
     vtkNew<vtkDoubleArray> array;
     array->SetName(fields[f].name.c_str());
     array->SetNumberOfComponents(file_components(fields[f]));
-    array->SetNumberOfTuples(box.cells());
+    array->SetNumberOfTuples(mpi::cell_count(box));
     std::copy(arrays[f].begin(), arrays[f].end(), array->GetPointer(0));
     image->GetCellData()->AddArray(array);
   }
@@ -110,8 +112,8 @@ std::string encode_vti(const std::vector<FieldView>& fields,
   writer->SetHeaderTypeToUInt64();
   writer->WriteToOutputStringOn();
   if (writer->Write() != 1)
-    throw std::runtime_error("VTK could not encode an image of " + std::to_string(box.cells()) +
-                             " cells");
+    throw std::runtime_error("VTK could not encode an image of " +
+                             std::to_string(mpi::cell_count(box)) + " cells");
   return writer->GetOutputString();
 }
 
@@ -193,7 +195,7 @@ std::string VtkSeriesWriter::write(long step, double time, const std::vector<Fie
 }
 
 void VtkSeriesWriter::write_piece(long step, const std::vector<FieldView>& fields) const {
-  const mpi::Box box = decomposition_.box(comm_.rank());
+  const Box box = decomposition_.box(comm_.rank());
   std::vector<std::vector<double>> arrays;
   for (const auto& field : fields) arrays.push_back(interleave(field, box));
   char rank[32];
@@ -208,7 +210,7 @@ std::string VtkSeriesWriter::write_pvti(long step, const std::vector<FieldView>&
   std::string error;
   if (comm_.rank() == 0) {
     const bool two_d = is_2d(decomposition_.global_size());
-    const mpi::Box whole{{0, 0, 0}, decomposition_.global_size()};
+    const Box whole = decomposition_.whole();
     const auto origin = image_origin(geometry_, two_d);
     const double spacing[3] = {geometry_.spacing, geometry_.spacing, geometry_.spacing};
     std::ostringstream xml;
@@ -242,22 +244,22 @@ std::string VtkSeriesWriter::write_pvti(long step, const std::vector<FieldView>&
 
 std::string VtkSeriesWriter::write_single(long step, const std::vector<FieldView>& fields) const {
   // Gather every field on rank 0 and scatter the blocks into global arrays (small runs only).
-  const mpi::Box whole{{0, 0, 0}, decomposition_.global_size()};
+  const Box whole = decomposition_.whole();
   std::vector<std::vector<double>> arrays;
   for (const auto& field : fields) {
     const std::vector<double> gathered =
         comm_.gather(interleave(field, decomposition_.box(comm_.rank())), 0);
     if (comm_.rank() != 0) continue;
     const int nc = file_components(field);
-    std::vector<double> global(std::size_t(whole.cells()) * nc);
+    std::vector<double> global(std::size_t(mpi::cell_count(whole)) * nc);
     std::size_t t = 0;
     for (int r = 0; r < comm_.size(); ++r) {
-      const mpi::Box b = decomposition_.box(r);
+      const Box b = decomposition_.box(r);
       for (int k = b.lo[2]; k < b.hi[2]; ++k)
         for (int j = b.lo[1]; j < b.hi[1]; ++j)
           for (int i = b.lo[0]; i < b.hi[0]; ++i, ++t) {
-            const std::size_t g =
-                i + std::size_t(whole.extent(0)) * (j + std::size_t(whole.extent(1)) * k);
+            const std::size_t g = i + std::size_t(mpi::extent(whole, 0)) *
+                                          (j + std::size_t(mpi::extent(whole, 1)) * k);
             std::copy_n(&gathered[t * nc], nc, &global[g * nc]);
           }
     }

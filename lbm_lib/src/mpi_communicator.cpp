@@ -61,6 +61,21 @@ void Communicator::barrier() const {
   if (!serial()) MPI_Barrier(comm_);
 }
 
+void Communicator::exchange(const std::vector<Transfer>& sends,
+                            const std::vector<Transfer>& receives) const {
+  std::vector<MPI_Request> requests;
+  requests.reserve(sends.size() + receives.size());
+  for (const auto& r : receives) {
+    requests.emplace_back();
+    MPI_Irecv(r.data, static_cast<int>(r.bytes), MPI_BYTE, r.peer, r.tag, comm_, &requests.back());
+  }
+  for (const auto& s : sends) {
+    requests.emplace_back();
+    MPI_Isend(s.data, static_cast<int>(s.bytes), MPI_BYTE, s.peer, s.tag, comm_, &requests.back());
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
 std::vector<double> Communicator::gather(const std::vector<double>& local, int root) const {
   if (serial()) return local;
   int count = static_cast<int>(local.size());
@@ -116,6 +131,11 @@ std::uint64_t Communicator::sum_wrapping(std::uint64_t local) const {
 }
 void Communicator::sum_in_place(std::vector<double>&) const {}
 void Communicator::barrier() const {}
+void Communicator::exchange(const std::vector<Transfer>& sends,
+                            const std::vector<Transfer>& receives) const {
+  if (!sends.empty() || !receives.empty())
+    throw std::logic_error("lbm::mpi::Communicator::exchange: messages in a build without MPI");
+}
 std::vector<double> Communicator::gather(const std::vector<double>& local, int) const {
   return local;
 }

@@ -91,6 +91,10 @@ Box Decomposition::box(int rank) const {
   return box;
 }
 
+Box Decomposition::whole() const {
+  return Box{{0, 0, 0}, {global_size_[0], global_size_[1], global_size_[2]}};
+}
+
 int Decomposition::neighbor(int rank, int axis, int side) const {
   auto b = block_coords(rank);
   const int n = blocks_per_axis()[axis];

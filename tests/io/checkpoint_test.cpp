@@ -14,9 +14,9 @@
 
 namespace {
 
+using lbm::Box;
 using lbm::io::CheckpointHeader;
 using lbm::io::PopulationView;
-using lbm::mpi::Box;
 using lbm::mpi::Communicator;
 using lbm::mpi::Decomposition;
 
@@ -36,25 +36,26 @@ struct Populations {
   std::int64_t sy, sz, sq;
   std::vector<T> data;
   explicit Populations(const Box& b) : box(b) {
-    sy = b.extent(0) + 2, sz = sy * (b.extent(1) + 2), sq = sz * (b.extent(2) + 2);
+    sy = lbm::mpi::extent(b, 0) + 2, sz = sy * (lbm::mpi::extent(b, 1) + 2),
+    sq = sz * (lbm::mpi::extent(b, 2) + 2);
     data.assign(std::size_t(sq) * kQ, T(-7));
   }
   std::int64_t first() const { return 1 + sy + sz; }
   T& at(int q, int i, int j, int k) { return data[first() + q * sq + i + j * sy + k * sz]; }
   void fill() {
     for (int q = 0; q < kQ; ++q)
-      for (int k = 0; k < box.extent(2); ++k)
-        for (int j = 0; j < box.extent(1); ++j)
-          for (int i = 0; i < box.extent(0); ++i)
+      for (int k = 0; k < lbm::mpi::extent(box, 2); ++k)
+        for (int j = 0; j < lbm::mpi::extent(box, 1); ++j)
+          for (int i = 0; i < lbm::mpi::extent(box, 0); ++i)
             at(q, i, j, k) = population<T>(q, box.lo[0] + i, box.lo[1] + j, box.lo[2] + k);
   }
   // Number of owned values that differ from the expected ones.
   long mismatches() {
     long bad = 0;
     for (int q = 0; q < kQ; ++q)
-      for (int k = 0; k < box.extent(2); ++k)
-        for (int j = 0; j < box.extent(1); ++j)
-          for (int i = 0; i < box.extent(0); ++i)
+      for (int k = 0; k < lbm::mpi::extent(box, 2); ++k)
+        for (int j = 0; j < lbm::mpi::extent(box, 1); ++j)
+          for (int i = 0; i < lbm::mpi::extent(box, 0); ++i)
             bad += at(q, i, j, k) != population<T>(q, box.lo[0] + i, box.lo[1] + j, box.lo[2] + k);
     return bad;
   }

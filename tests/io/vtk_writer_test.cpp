@@ -23,11 +23,11 @@
 
 namespace {
 
+using lbm::Box;
 using lbm::io::FieldView;
 using lbm::io::VtkGeometry;
 using lbm::io::VtkLayout;
 using lbm::io::VtkSeriesWriter;
-using lbm::mpi::Box;
 using lbm::mpi::Communicator;
 using lbm::mpi::Decomposition;
 
@@ -57,13 +57,13 @@ struct BlockFields {
   std::vector<double> rho, ux, uy, uz, solid;
 
   BlockFields(const Box& b, bool two_d, long step) : box(b) {
-    sx = b.extent(0) + 2 * pad, sy = b.extent(1) + 2 * pad,
-    sz = b.extent(2) + (two_d ? 0 : 2 * pad);
+    sx = lbm::mpi::extent(b, 0) + 2 * pad, sy = lbm::mpi::extent(b, 1) + 2 * pad,
+    sz = lbm::mpi::extent(b, 2) + (two_d ? 0 : 2 * pad);
     const std::size_t n = std::size_t(sx) * sy * sz;
     for (auto* v : {&rho, &ux, &uy, &uz, &solid}) v->assign(n, -1.0);
-    for (int k = 0; k < b.extent(2); ++k)
-      for (int j = 0; j < b.extent(1); ++j)
-        for (int i = 0; i < b.extent(0); ++i) {
+    for (int k = 0; k < lbm::mpi::extent(b, 2); ++k)
+      for (int j = 0; j < lbm::mpi::extent(b, 1); ++j)
+        for (int i = 0; i < lbm::mpi::extent(b, 0); ++i) {
           const std::size_t at = first() + i + std::size_t(sx) * (j + std::size_t(sy) * k);
           const int x = b.lo[0] + i, y = b.lo[1] + j, z = b.lo[2] + k;
           rho[at] = value(0, x, y, z, step);
@@ -74,7 +74,7 @@ struct BlockFields {
         }
   }
   std::size_t first() const {
-    const int pz = sz == box.extent(2) ? 0 : pad;
+    const int pz = sz == lbm::mpi::extent(box, 2) ? 0 : pad;
     return pad + std::size_t(sx) * (pad + std::size_t(sy) * pz);
   }
   std::vector<FieldView> views(bool two_d) const {

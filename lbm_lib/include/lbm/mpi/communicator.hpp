@@ -15,6 +15,14 @@
 
 namespace lbm::mpi {
 
+// One point-to-point message of an exchange: `bytes` at `data`, to or from rank `peer`.
+struct Transfer {
+  int peer;
+  int tag;
+  void* data;
+  std::size_t bytes;
+};
+
 class Communicator {
  public:
   // MPI_COMM_WORLD when MPI is initialised, otherwise a serial (one-rank) communicator.
@@ -44,6 +52,8 @@ class Communicator {
   std::uint64_t sum_wrapping(std::uint64_t local) const;
   void sum_in_place(std::vector<double>& values) const;
   void barrier() const;
+  // Posts every receive, then every send, and waits for all of them (non-blocking MPI).
+  void exchange(const std::vector<Transfer>& sends, const std::vector<Transfer>& receives) const;
   // Concatenation of every rank's `local`, in rank order, on `root` (empty elsewhere).
   std::vector<double> gather(const std::vector<double>& local, int root) const;
   // Sends `bytes` of rank `root` to every rank.

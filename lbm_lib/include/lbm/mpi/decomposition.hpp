@@ -11,19 +11,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "lbm/block.hpp"
+
 namespace lbm::mpi {
 
-// Half-open range of global cell indices [lo, hi) per axis.
-struct Box {
-  std::array<int, 3> lo{0, 0, 0};
-  std::array<int, 3> hi{0, 0, 0};
-
-  int extent(int axis) const { return hi[axis] - lo[axis]; }
-  std::int64_t cells() const {
-    return std::int64_t(extent(0)) * std::int64_t(extent(1)) * std::int64_t(extent(2));
-  }
-  bool operator==(const Box& other) const { return lo == other.lo && hi == other.hi; }
-};
+// Cells of a box (lbm::Box, the global index range [lo, hi) a block owns) along one axis, and
+// in all.
+inline int extent(const Box& box, int axis) {
+  return int(box.hi[axis] - box.lo[axis]);
+}
+inline std::int64_t cell_count(const Box& box) {
+  return std::int64_t(extent(box, 0)) * extent(box, 1) * extent(box, 2);
+}
 
 class Decomposition {
  public:
@@ -46,6 +45,8 @@ class Decomposition {
   std::array<int, 3> block_coords(int rank) const;
   int rank_of(std::array<int, 3> block_coords) const;
   Box box(int rank) const;
+  // The whole lattice.
+  Box whole() const;
 
   // The rank across the face (axis, side = -1 or +1) of `rank`'s block, or -1 at a
   // non-periodic domain boundary. May be `rank` itself on a periodic axis with one block.

@@ -1,0 +1,21 @@
+# lbm_lib MPI blocks: bitwise identity across rank counts and restarts on other rank counts.
+# Each executable compares its own run with 1-rank runs made inside it, so it is registered
+# under mpirun with the rank counts that exercise the cuts (see test_cuts.hpp).
+if(BPLBM_WITH_MPI)
+  function(bplbm_add_mpi_test name source)
+    cmake_parse_arguments(T "" "" "RANKS" ${ARGN})
+    add_executable(${name} ${source} mpi_gtest_main.cpp)
+    target_include_directories(${name} PRIVATE ${BPLBM_TEST_COMMON})
+    target_link_libraries(${name} PRIVATE GTest::gtest lbm bplbm_flags)
+    foreach(np ${T_RANKS})
+      add_test(NAME ${name}_np${np} COMMAND ${BPLBM_MPIEXEC} -np ${np} -x OMP_NUM_THREADS=1
+                                            $<TARGET_FILE:${name}>)
+      set_tests_properties(${name}_np${np} PROPERTIES LABELS "mpi;validation" TIMEOUT 300
+                           PROCESSORS 2 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                           ENVIRONMENT "BPLBM_TEST=${name}_np${np}")
+    endforeach()
+  endfunction()
+
+  bplbm_add_mpi_test(mpi_bitwise_test bitwise_test.cpp RANKS 2 4)
+  bplbm_add_mpi_test(mpi_checkpoint_rank_change_test checkpoint_rank_change_test.cpp RANKS 4)
+endif()
