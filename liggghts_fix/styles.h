@@ -5,6 +5,7 @@
 
 #include "compute_bpm_bond.h"
 #include "fix_bpm_bond.h"
+#include "fix_lb_imb.h"
 #include "pair_bpm_contact.h"
 
 #define BPLBM_STYLES                                                                       \
@@ -12,6 +13,8 @@
              "contact-bond model (Potyondy & Cundall 2004) with tensile/shear breakage")   \
   BPLBM_FIX("bpm/bond", LAMMPS_NS::FixBpmBond,                                             \
             "per-atom contact/bond store of bpm/contact; bonds at setup; broken-bond VTK") \
+  BPLBM_FIX("lb/imb", LAMMPS_NS::FixLbImb,                                                 \
+            "lattice Boltzmann fluid coupled to the grains (immersed moving boundary)")    \
   BPLBM_COMPUTE("bpm/bond", LAMMPS_NS::ComputeBpmBond,                                     \
                 "bpm/bond counts: intact, broken tension/shear, dropped; bonds per atom")
 

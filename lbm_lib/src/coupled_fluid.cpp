@@ -1,0 +1,145 @@
+#include "lbm/coupled_fluid.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "lbm/lattice.hpp"
+#include "lbm/mpi/distributed_solver.hpp"
+
+namespace lbm {
+namespace {
+
+template <class L>
+class CoupledFluidOn final : public CoupledFluid {
+ public:
+  CoupledFluidOn(const CoupledFluidSetup& setup, const mpi::Communicator& comm,
+                 const mpi::Decomposition& decomposition)
+      : fluid_(comm, decomposition, setup.fluid) {
+    validate(setup.faces, L::D);
+    for (int f = 0; f < 6; ++f) solver().set_face(Face(f), setup.faces[f]);
+    solver().initialize_uniform(setup.initial_density, setup.initial_velocity);
+    solver().add_sweep([this](Solver<L>& s) { apply_sources(s); });
+  }
+
+  const char* lattice_name() const override { return L::name; }
+  long time_step() const override { return fluid_.time_step(); }
+  void step() override { fluid_.run(1); }
+
+  void set_sources(std::vector<FluidSource> sources) override {
+    const Box box = owned_box();
+    for (const auto& s : sources)
+      for (const auto& c : s.cells)
+        for (int a = 0; a < 3; ++a)
+          if (c[a] < box.lo[a] || c[a] >= box.hi[a])
+            throw std::invalid_argument("lbm::CoupledFluid: source cell (" +
+                                        std::to_string(c[0]) + ", " + std::to_string(c[1]) +
+                                        ", " + std::to_string(c[2]) +
+                                        ") is not owned by this rank");
+    sources_ = std::move(sources);
+    mass_added_.assign(sources_.size(), 0.0);
+  }
+  void set_source_value(int s, double value) override {
+    auto& source = sources_.at(s);
+    (source.kind == FluidSource::Kind::pressure ? source.density : source.mass_rate) = value;
+  }
+  double source_mass_added(int s) const override {
+    return fluid_.communicator().sum(mass_added_.at(s));
+  }
+  double source_mean_density(int s) const override {
+    const auto& source = sources_.at(s);
+    double sum = 0;
+    for (const auto& c : source.cells) sum += density(c);
+    const double total = fluid_.communicator().sum(sum);
+    return source.total_cells > 0 ? total / double(source.total_cells) : 0.0;
+  }
+
+  double mass() const override { return fluid_.mass(); }
+  double max_speed() const override { return fluid_.max_velocity(); }
+  std::array<double, 3> momentum() const override { return fluid_.momentum(); }
+  void check_stability() const override { fluid_.solver().check_stability(); }
+
+  Box owned_box() const override {
+    return fluid_.decomposition().box(fluid_.communicator().rank());
+  }
+  double density(const std::array<int, 3>& cell) const override {
+    const auto local = to_local(cell);
+    return fluid_.solver().density(local[0], local[1], local[2]);
+  }
+  std::array<double, 3> velocity(const std::array<int, 3>& cell) const override {
+    const auto local = to_local(cell);
+    return fluid_.solver().velocity(local[0], local[1], local[2]);
+  }
+
+  std::vector<io::FieldView> output_fields() override { return fluid_.output_fields(); }
+  void checkpoint(const std::string& path, const io::UnitParameters& units) const override {
+    fluid_.checkpoint(path, units);
+  }
+  long restore(const std::string& path, const io::UnitParameters& units) override {
+    return fluid_.restore(path, units);
+  }
+
+ private:
+  Solver<L>& solver() { return fluid_.solver(); }
+
+  std::array<int, 3> to_local(const std::array<int, 3>& cell) const {
+    const auto& offset = fluid_.solver().block().offset();
+    return {int(cell[0] - offset[0]), int(cell[1] - offset[1]), int(cell[2] - offset[2])};
+  }
+
+  // Runs after the collide-stream sweep, on the new (dst) populations of the source cells.
+  void apply_sources(Solver<L>& s) {
+    auto& block = s.block();
+    for (std::size_t k = 0; k < sources_.size(); ++k) {
+      const FluidSource& source = sources_[k];
+      double added = 0;
+      if (source.kind == FluidSource::Kind::pressure) {
+        for (const auto& c : source.cells) added += hold_density(block, c, source.density);
+      } else if (source.total_cells > 0) {
+        const double per_cell = source.mass_rate / double(source.total_cells);
+        for (const auto& c : source.cells) add_mass(block, c, per_cell);
+        added = per_cell * double(source.cells.size());
+      }
+      mass_added_[k] += added;
+    }
+  }
+
+  // Resets a cell to the equilibrium of density `rho` at its current velocity; returns the mass
+  // added. A Dirichlet density node, as a pressure boundary on an interior cell set.
+  double hold_density(Block<L>& block, const std::array<int, 3>& cell, double rho) {
+    const auto local = to_local(cell);
+    const Index i = block.index(local[0], local[1], local[2]);
+    double f[L::Q], rho_old, j[3], u[3], feq[L::Q];
+    for (int q = 0; q < L::Q; ++q) f[q] = block.dst(q)[i];
+    cell::moments<L>(f, rho_old, j);
+    for (int a = 0; a < 3; ++a) u[a] = j[a] / rho_old;
+    cell::equilibrium<L>(rho, u, feq);
+    for (int q = 0; q < L::Q; ++q) block.dst(q)[i] = feq[q];
+    return rho - rho_old;
+  }
+
+  // Adds mass `dm` to a cell isotropically (w_q dm per population: no momentum).
+  void add_mass(Block<L>& block, const std::array<int, 3>& cell, double dm) {
+    const auto local = to_local(cell);
+    const Index i = block.index(local[0], local[1], local[2]);
+    for (int q = 0; q < L::Q; ++q) block.dst(q)[i] += L::w[q] * dm;
+  }
+
+  mpi::DistributedSolver<L> fluid_;
+  std::vector<FluidSource> sources_;
+  std::vector<double> mass_added_;
+};
+
+}  // namespace
+
+std::unique_ptr<CoupledFluid> make_coupled_fluid(const CoupledFluidSetup& setup,
+                                                 const mpi::Communicator& comm,
+                                                 const mpi::Decomposition& decomposition) {
+  if (setup.dimension == 2) return std::make_unique<CoupledFluidOn<D2Q9>>(setup, comm, decomposition);
+  if (setup.dimension == 3)
+    return std::make_unique<CoupledFluidOn<D3Q19>>(setup, comm, decomposition);
+  throw std::invalid_argument("lbm::make_coupled_fluid: dimension = " +
+                              std::to_string(setup.dimension) + " must be 2 or 3");
+}
+
+}  // namespace lbm

@@ -1,0 +1,651 @@
+#include "fix_lb_imb.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_gravity.h"
+#include "force.h"
+#include "group.h"
+#include "lbm/coupled_fluid.hpp"
+#include "lbm/io/vtk_writer.hpp"
+#include "lbm/mpi/decomposition.hpp"
+#include "lbm/units.hpp"
+#include "memory.h"
+#include "modify.h"
+#include "region.h"
+#include "style_args.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+constexpr int kHydroValues = 6;  // force x y z, torque x y z
+constexpr double kMaxMach = 0.3;
+constexpr double kLatticeSoundSpeed = 0.5773502691896258;  // sqrt(1/3)
+const char* const kFaceNames[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+// Global vector layout (doc/fix_lb_imb.txt): fixed entries, then two per source.
+enum VectorIndex {
+  kFluidMass = 0,
+  kMaxVelocity,
+  kMaxMachNumber,
+  kForceX,
+  kForceY,
+  kForceZ,
+  kLbSteps,
+  kFixedEntries
+};
+
+// Whole number of cells in `length`, or -1 when `length` is not a multiple of dx.
+long whole_cells(double length, double dx) {
+  const double n = length / dx;
+  const long rounded = std::lround(n);
+  return std::fabs(n - double(rounded)) <= 1e-6 * std::max(1.0, n) ? rounded : -1;
+}
+
+}  // namespace
+
+FixLbImb::FixLbImb(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  parse(narg, arg);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Fix lb/imb requires atom_style granular (per-atom radius, rmass, omega, torque)");
+
+  vector_flag = 1;
+  size_vector = kFixedEntries + 2 * int(s_.sources.size());
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = kHydroValues;
+  peratom_freq = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  comm_reverse = kHydroValues;
+  create_attribute = 1;
+  just_created = 0;  // keep held forces through Modify::setup's set_arrays (LIGGGHTS-3.8.md)
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nmax; ++i) std::fill(hydro_[i], hydro_[i] + kHydroValues, 0.0);
+}
+
+FixLbImb::~FixLbImb() {
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(hydro_);
+  if (lattice_comm_ != MPI_COMM_NULL) MPI_Comm_free(&lattice_comm_);
+}
+
+int FixLbImb::setmask() { return POST_FORCE; }
+
+// ---------------------------------------------------------------------------------------------
+// Input
+
+void FixLbImb::parse(int narg, char** arg) {
+  bplbm::StyleArgs args(lmp, "fix lb/imb", narg, arg, 3);
+  bool have_dx = false, have_nu = false, have_rho = false;
+  while (!args.done()) {
+    const char* key = args.word("keyword");
+    if (!std::strcmp(key, "dx")) {
+      s_.dx = args.greater("dx", 0);
+      have_dx = true;
+    } else if (!std::strcmp(key, "nu")) {
+      s_.nu = args.greater("nu", 0);
+      have_nu = true;
+    } else if (!std::strcmp(key, "rho")) {
+      s_.rho = args.greater("rho", 0);
+      have_rho = true;
+    } else if (!std::strcmp(key, "tau")) {
+      s_.tau = args.greater("tau", 0.5);
+    } else if (!std::strcmp(key, "dt_lb")) {
+      s_.dt_lb = args.greater("dt_lb", 0);
+    } else if (!std::strcmp(key, "collision")) {
+      s_.collision = args.choice("collision", "bgk|trt");
+      if (args.accept("magic")) s_.magic = args.greater("magic", 0);
+    } else if (!std::strcmp(key, "les")) {
+      s_.les_cs = args.in_range("les Cs", 0, 1);
+    } else if (!std::strcmp(key, "weighting")) {
+      s_.weighting_b2 = args.choice("weighting", "b1|b2") == 1;
+    } else if (!std::strcmp(key, "substeps")) {
+      s_.substeps = args.accept("auto") ? 0 : args.integer_at_least("substeps", 1);
+    } else if (!std::strcmp(key, "bc")) {
+      const int face = args.choice("bc face", "xlo|xhi|ylo|yhi|zlo|zhi");
+      Face& f = s_.faces[face];
+      f.type = args.choice("bc type", "periodic|wall|velocity|pressure|outflow");
+      if (f.type == int(lbm::BoundaryType::velocity))
+        for (double& v : f.value) v = args.number("bc velocity component");
+      if (f.type == int(lbm::BoundaryType::pressure)) f.value[0] = args.number("bc pressure");
+    } else if (!std::strcmp(key, "force")) {
+      for (double& g : s_.body_acceleration) g = args.number("force component");
+    } else if (!std::strcmp(key, "buoyancy")) {
+      s_.buoyancy = args.choice("buoyancy", "no|yes") == 1;
+    } else if (!std::strcmp(key, "source")) {
+      Source src;
+      src.region = args.word("source region-ID");
+      if (domain->find_region(src.region.c_str()) < 0)
+        args.fail("source region %s does not exist", src.region.c_str());
+      src.pressure = args.choice("source kind", "pressure|rate") == 0;
+      src.value = src.pressure ? args.number("source pressure") : args.number("source rate");
+      if (src.pressure && args.accept("ramp")) src.ramp = args.at_least("source ramp", 0);
+      s_.sources.push_back(src);
+    } else if (!std::strcmp(key, "radius_scale")) {
+      s_.radius_scale = args.in_range("radius_scale", 0.1, 1.0);
+    } else if (!std::strcmp(key, "init")) {
+      if (args.choice("init", "velocity|pressure") == 0) {
+        for (double& v : s_.init_velocity) v = args.number("init velocity component");
+      } else {
+        s_.init_pressure = args.number("init pressure");
+      }
+    } else if (!std::strcmp(key, "vtk")) {
+      s_.vtk_every = args.integer_at_least("vtk N", 1);
+      s_.vtk_dir = args.word("vtk directory");
+    } else if (!std::strcmp(key, "checkpoint")) {
+      s_.checkpoint_every = args.integer_at_least("checkpoint N", 1);
+      s_.checkpoint_file = args.word("checkpoint file");
+    } else if (!std::strcmp(key, "restart")) {
+      s_.restart_file = args.word("restart file");
+    } else if (!std::strcmp(key, "thickness")) {
+      s_.thickness = args.greater("thickness", 0);
+    } else if (!std::strcmp(key, "guard")) {
+      s_.guard_every = args.integer_at_least("guard N", 1);
+    } else {
+      args.fail("unknown keyword '%s' (allowed: dx, nu, rho, tau, dt_lb, collision, les, "
+                "weighting, substeps, bc, force, buoyancy, source, radius_scale, init, vtk, "
+                "checkpoint, restart, thickness, guard)",
+                key);
+    }
+  }
+  if (!have_dx || !have_nu || !have_rho)
+    args.fail("dx, nu and rho are required (missing:%s%s%s)", have_dx ? "" : " dx",
+              have_nu ? "" : " nu", have_rho ? "" : " rho");
+  if ((s_.tau > 0) == (s_.dt_lb > 0)) args.fail("give exactly one of tau and dt_lb");
+  if (domain->dimension == 2 && (s_.faces[4].type > 0 || s_.faces[5].type > 0))
+    args.fail("in 2D the z faces are periodic (bc zlo/zhi must not be set)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Setup
+
+void FixLbImb::init() {
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Fix lb/imb needs ghost atom velocities: add 'communicate single vel yes'");
+  if (domain->triclinic) error->all(FLERR, "Fix lb/imb does not support triclinic boxes");
+
+  try {
+    units_ = std::make_unique<lbm::Units>(
+        s_.tau > 0 ? lbm::Units::from_tau(s_.dx, s_.nu, s_.rho, s_.tau)
+                   : lbm::Units::from_time_step(s_.dx, s_.nu, s_.rho, s_.dt_lb));
+  } catch (const std::exception& e) {
+    char msg[512];
+    std::snprintf(msg, sizeof msg, "Illegal fix lb/imb command: %s", e.what());
+    error->all(FLERR, msg);
+  }
+
+  // LB steps must tile DEM steps exactly: dt_lb = substeps * dt.
+  const double ratio = units_->dt() / update->dt;
+  const long whole = std::lround(ratio);
+  char msg[512];
+  if (s_.substeps == 0) {
+    if (whole < 1 || std::fabs(ratio - double(whole)) > 1e-6 * ratio) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: the LB time step %.6g is not a whole multiple of the DEM "
+                    "timestep %.6g (ratio %.6g): set dt_lb to N * %.6g, or change the timestep",
+                    units_->dt(), update->dt, ratio, update->dt);
+      error->all(FLERR, msg);
+    }
+    substeps_ = int(whole);
+  } else {
+    substeps_ = s_.substeps;
+    if (std::fabs(ratio - s_.substeps) > 1e-6 * ratio) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: substeps %d * DEM timestep %.6g != LB time step %.6g: use "
+                    "substeps auto, or dt_lb %.6g",
+                    s_.substeps, update->dt, units_->dt(), s_.substeps * update->dt);
+      error->all(FLERR, msg);
+    }
+  }
+
+  // The lattice: whole cells along every axis (one layer in 2D).
+  for (int a = 0; a < domain->dimension; ++a) {
+    const long n = whole_cells(domain->prd[a], s_.dx);
+    if (n < 1) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: box length %.9g along %c is not a whole number of cells of "
+                    "dx = %.9g (%.9g cells): change dx or the box",
+                    domain->prd[a], "xyz"[a], s_.dx, domain->prd[a] / s_.dx);
+      error->all(FLERR, msg);
+    }
+    if (n < comm->procgrid[a]) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: %ld cells along %c cannot be split over %d processors", n,
+                    "xyz"[a], comm->procgrid[a]);
+      error->all(FLERR, msg);
+    }
+    cells_[a] = int(n);
+  }
+  if (domain->dimension == 2) cells_[2] = 1;
+
+  // Body force on the fluid: `force`, plus gravity when buoyancy is on.
+  double g[3] = {s_.body_acceleration[0], s_.body_acceleration[1], s_.body_acceleration[2]};
+  if (s_.buoyancy) {
+    for (int i = 0; i < modify->nfix; ++i)
+      if (!std::strcmp(modify->fix[i]->style, "gravity")) {
+        double grav[3] = {0, 0, 0};
+        static_cast<FixGravity*>(modify->fix[i])->get_gravity(grav);
+        for (int a = 0; a < 3; ++a) g[a] += grav[a];
+      }
+  }
+  for (int a = 0; a < 3; ++a) body_force_lattice_[a] = units_->to_lattice_acceleration(g[a]);
+  if (domain->dimension == 2) body_force_lattice_[2] = 0;
+
+  if (!fluid_) create_fluid();
+}
+
+void FixLbImb::create_fluid() {
+  // The lattice block grid is LIGGGHTS's processor grid; lbm numbers blocks x fastest, so the
+  // lattice communicator orders the ranks by their grid location.
+  const int* loc = comm->myloc;
+  const int* grid = comm->procgrid;
+  const int block_rank = loc[0] + grid[0] * (loc[1] + grid[1] * loc[2]);
+  MPI_Comm_split(world, 0, block_rank, &lattice_comm_);
+
+  std::array<std::vector<int>, 3> cuts;
+  const double* split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
+  std::array<bool, 3> periodic{};
+  lbm::FaceSpecs faces;
+  for (int a = 0; a < 3; ++a) {
+    periodic[a] = domain->periodicity[a] != 0;
+    if (a < domain->dimension && grid[a] > 1)
+      cuts[a] = lbm::mpi::Decomposition::cuts_from_fractions(
+          cells_[a], std::vector<double>(split[a] + 1, split[a] + grid[a]));
+    for (int side = 0; side < 2; ++side) {
+      const Face& f = s_.faces[2 * a + side];
+      const int type = f.type >= 0 ? f.type
+                                   : int(periodic[a] ? lbm::BoundaryType::periodic
+                                                     : lbm::BoundaryType::wall);
+      if ((type == int(lbm::BoundaryType::periodic)) != periodic[a]) {
+        char msg[256];
+        std::snprintf(msg, sizeof msg,
+                      "Illegal fix lb/imb command: bc %s %s does not match the box, which is %s "
+                      "along %c",
+                      kFaceNames[2 * a + side], periodic[a] ? "non-periodic" : "periodic",
+                      periodic[a] ? "periodic" : "not periodic", "xyz"[a]);
+        error->all(FLERR, msg);
+      }
+      lbm::FaceSpec& spec = faces[2 * a + side];
+      spec.type = lbm::BoundaryType(type);
+      for (int c = 0; c < 3; ++c) spec.velocity[c] = units_->to_lattice_velocity(f.value[c]);
+      if (spec.type == lbm::BoundaryType::pressure)
+        spec.density = 1.0 + units_->to_lattice_pressure(f.value[0]) / (1.0 / 3.0);
+    }
+  }
+
+  lbm::CoupledFluidSetup setup;
+  setup.dimension = domain->dimension;
+  setup.fluid.tau = units_->tau();
+  setup.fluid.collision = lbm::CollisionModel(s_.collision);
+  setup.fluid.magic = s_.magic;
+  setup.fluid.smagorinsky = s_.les_cs;
+  for (int a = 0; a < 3; ++a) setup.fluid.force[a] = body_force_lattice_[a];
+  setup.fluid.guard_interval = 0;  // the fix runs the guard itself, every `guard` LB steps
+  setup.faces = faces;
+  setup.initial_density = 1.0 + 3.0 * units_->to_lattice_pressure(s_.init_pressure);
+  for (int a = 0; a < 3; ++a)
+    setup.initial_velocity[a] = units_->to_lattice_velocity(s_.init_velocity[a]);
+
+  try {
+    decomposition_ = std::make_unique<lbm::mpi::Decomposition>(cells_, cuts, periodic);
+    lbm::mpi::Communicator lattice(lattice_comm_);
+    fluid_ = lbm::make_coupled_fluid(setup, lattice, *decomposition_);
+    if (!s_.restart_file.empty()) {
+      lb_steps_ = fluid_->restore(s_.restart_file, {s_.dx, units_->dt(), s_.rho, units_->tau()});
+    }
+    if (s_.vtk_every > 0) {
+      lbm::io::VtkGeometry geometry;
+      for (int a = 0; a < 3; ++a) geometry.origin[a] = domain->boxlo[a] + 0.5 * s_.dx;
+      geometry.spacing = s_.dx;
+      vtk_ = std::make_unique<lbm::io::VtkSeriesWriter>(lattice, s_.vtk_dir, id,
+                                                        *decomposition_, geometry);
+    }
+  } catch (const std::exception& e) {
+    char msg[1024];
+    std::snprintf(msg, sizeof msg, "Fix lb/imb: %s", e.what());
+    error->all(FLERR, msg);
+  }
+  build_sources();
+  print_setup_table();
+}
+
+void FixLbImb::print_setup_table() {
+  if (comm->me != 0) return;
+  double u_max = 0;
+  for (const Face& f : s_.faces)
+    u_max = std::max(u_max, std::sqrt(f.value[0] * f.value[0] + f.value[1] * f.value[1] +
+                                      f.value[2] * f.value[2]));
+  const double cells = double(cells_[0]) * cells_[1] * cells_[2];
+  const int q = domain->dimension == 2 ? 9 : 19;
+  const double bytes = cells * q * 2 * sizeof(double);
+  const double length = domain->prd[0];
+  for (FILE* out : {screen, logfile}) {
+    if (!out) continue;
+    std::fprintf(out, "fix lb/imb %s:\n", id);
+    std::fprintf(out, "  lattice    %s, %d x %d x %d = %.0f cells, dx = %g\n",
+                 fluid_->lattice_name(), cells_[0], cells_[1], cells_[2], cells, s_.dx);
+    std::fprintf(out, "  collision  %s%s, tau = %.6g, nu = %g, rho = %g\n",
+                 s_.collision ? "TRT" : "BGK", s_.les_cs > 0 ? " + Smagorinsky LES" : "",
+                 units_->tau(), s_.nu, s_.rho);
+    std::fprintf(out, "  time       dt_lb = %.6g, substeps = %d DEM steps per LB step\n",
+                 units_->dt(), substeps_);
+    std::fprintf(out, "  estimates  Ma = %.3g, Re = %.3g (boundary speed %g over box length %g)\n",
+                 units_->mach(u_max), units_->reynolds(u_max, length), u_max, length);
+    std::fprintf(out, "  memory     %.1f MB populations\n", bytes / 1048576.0);
+    for (const auto& w : units_->warnings(u_max, s_.collision != 0 || s_.les_cs > 0))
+      std::fprintf(out, "  WARNING    %s\n", w.c_str());
+  }
+}
+
+void FixLbImb::setup(int) {
+  check_run_state();
+  add_held_forces();
+}
+
+// Errors that depend on the atoms: run at every setup.
+void FixLbImb::check_run_state() {
+  double rmin = 1e300, rmax = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      rmin = std::min(rmin, atom->radius[i]);
+      rmax = std::max(rmax, atom->radius[i]);
+    }
+  double all_min, all_max;
+  MPI_Allreduce(&rmin, &all_min, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&rmax, &all_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (all_max == 0) return;  // no grains (yet)
+  const double r_min_cells = all_min * s_.radius_scale / s_.dx;
+  if (r_min_cells < 2.0) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "Fix lb/imb: smallest grain radius %g (x radius_scale %g) is %.3g cells; at "
+                  "least 2 cells are needed: reduce dx",
+                  all_min, s_.radius_scale, r_min_cells);
+    error->all(FLERR, msg);
+  }
+  // Ghost atoms must reach every cell a grain covers on this rank.
+  const double needed = all_max * s_.radius_scale + 2.0 * s_.dx;
+  if (comm->cutghostuser < needed) comm->cutghostuser = needed;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time stepping
+
+void FixLbImb::post_force(int) {
+  if (update->ntimestep % substeps_ == 0) lattice_step();
+  add_held_forces();
+  if (s_.vtk_every > 0 && update->ntimestep % s_.vtk_every == 0) write_vtk();
+  if (s_.checkpoint_every > 0 && update->ntimestep % s_.checkpoint_every == 0)
+    write_checkpoint(checkpoint_name(s_.checkpoint_file));
+}
+
+void FixLbImb::lattice_step() {
+  update_source_values();
+  std::string failure;
+  try {
+    fluid_->step();
+    ++lb_steps_;
+    if (lb_steps_ % s_.guard_every == 0) {
+      fluid_->check_stability();
+    }
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  try {
+    lbm::mpi::Communicator(lattice_comm_).throw_if_any_failed(failure);
+  } catch (const std::exception& e) {
+    if (vtk_) write_vtk();
+    char msg[1024];
+    std::snprintf(msg, sizeof msg, "Fix lb/imb: %s (LB step %ld, DEM step " BIGINT_FORMAT ")",
+                  e.what(), lb_steps_, update->ntimestep);
+    error->all(FLERR, msg);
+  }
+  if (lb_steps_ % s_.guard_every == 0) {
+    const double mach = fluid_->max_speed() / kLatticeSoundSpeed;
+    if (mach > kMaxMach) {
+      if (vtk_) write_vtk();
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: Mach number %.3g exceeds %.2g at LB step %ld: the lattice "
+                    "cannot represent this flow; reduce dt_lb (tau) or the velocities",
+                    mach, kMaxMach, lb_steps_);
+      error->all(FLERR, msg);
+    }
+  }
+}
+
+void FixLbImb::add_held_forces() {
+  double** f = atom->f;
+  double** torque = atom->torque;
+  double local[3] = {0, 0, 0};
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    for (int a = 0; a < 3; ++a) {
+      f[i][a] += hydro_[i][a];
+      torque[i][a] += hydro_[i][3 + a];
+      local[a] += hydro_[i][a];
+    }
+  }
+  MPI_Allreduce(local, hydro_total_, 3, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// Sources: the owned cells whose centres lie in each region, found once.
+void FixLbImb::build_sources() {
+  if (s_.sources.empty()) return;
+  const lbm::Box box = fluid_->owned_box();
+  std::vector<lbm::FluidSource> sources;
+  for (const Source& src : s_.sources) {
+    Region* region = domain->regions[domain->find_region(src.region.c_str())];
+    region->prematch();
+    lbm::FluidSource out;
+    out.kind = src.pressure ? lbm::FluidSource::Kind::pressure : lbm::FluidSource::Kind::rate;
+    for (long z = box.lo[2]; z < box.hi[2]; ++z)
+      for (long y = box.lo[1]; y < box.hi[1]; ++y)
+        for (long x = box.lo[0]; x < box.hi[0]; ++x) {
+          const double px = domain->boxlo[0] + (double(x) + 0.5) * s_.dx;
+          const double py = domain->boxlo[1] + (double(y) + 0.5) * s_.dx;
+          const double pz = domain->dimension == 2 ? 0.0
+                                                   : domain->boxlo[2] + (double(z) + 0.5) * s_.dx;
+          if (region->match(px, py, pz)) out.cells.push_back({int(x), int(y), int(z)});
+        }
+    long mine = long(out.cells.size());
+    MPI_Allreduce(&mine, &out.total_cells, 1, MPI_LONG, MPI_SUM, world);
+    if (out.total_cells == 0) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg, "Fix lb/imb: source region %s contains no lattice cell",
+                    src.region.c_str());
+      error->all(FLERR, msg);
+    }
+    sources.push_back(std::move(out));
+  }
+  fluid_->set_sources(std::move(sources));
+  update_source_values();
+}
+
+// Source values of the current time: pressures follow their ramps; a volume rate q [m^3/s]
+// (2D: per thickness) adds q dt_lb / V_cell of lattice mass per LB step.
+void FixLbImb::update_source_values() {
+  const double elapsed = double(lb_steps_) * units_->dt();
+  for (std::size_t k = 0; k < s_.sources.size(); ++k) {
+    const Source& src = s_.sources[k];
+    if (src.pressure) {
+      const double ramp = src.ramp > 0 ? std::min(1.0, elapsed / src.ramp) : 1.0;
+      fluid_->set_source_value(int(k), 1.0 + 3.0 * units_->to_lattice_pressure(src.value * ramp));
+    } else {
+      fluid_->set_source_value(int(k), src.value * units_->dt() / cell_volume());
+    }
+  }
+}
+
+// Volume of one lattice cell in the run's units (2D: dx^2 times the thickness).
+double FixLbImb::cell_volume() const {
+  return domain->dimension == 2 ? s_.dx * s_.dx * s_.thickness : s_.dx * s_.dx * s_.dx;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output
+
+void FixLbImb::write_vtk() {
+  // lbm_lib works in lattice units; ParaView gets the run's physical units.
+  std::vector<lbm::io::FieldView> fields = fluid_->output_fields();
+  const lbm::Box box = fluid_->owned_box();
+  const std::size_t n = std::size_t((box.hi[0] - box.lo[0]) * (box.hi[1] - box.lo[1]) *
+                                    (box.hi[2] - box.lo[2]));
+  for (lbm::io::FieldView& field : fields) {
+    double scale = 1.0;
+    if (field.name == "density") scale = s_.rho;
+    if (field.name == "pressure") scale = units_->pressure_factor();
+    if (field.name == "velocity") scale = units_->velocity_factor();
+    if (scale == 1.0) continue;
+    std::vector<double>& buffer = vtk_buffers_[field.name == "density" ? 0 : field.name == "pressure" ? 1 : 2];
+    const std::size_t count = n * std::size_t(field.stride_x);
+    buffer.assign(field.components[0], field.components[0] + count);
+    for (double& v : buffer) v *= scale;
+    for (std::size_t c = 0; c < field.components.size(); ++c)
+      field.components[c] = buffer.data() + (field.components[c] - field.components[0]);
+  }
+  try {
+    vtk_->write(update->ntimestep, update->atime + (update->ntimestep - update->atimestep) *
+                                                       update->dt,
+                fields);
+  } catch (const std::exception& e) {
+    char msg[1024];
+    std::snprintf(msg, sizeof msg, "Fix lb/imb: vtk output failed: %s", e.what());
+    error->all(FLERR, msg);
+  }
+}
+
+std::string FixLbImb::checkpoint_name(const std::string& pattern) const {
+  const auto star = pattern.find('*');
+  if (star == std::string::npos) return pattern;
+  return pattern.substr(0, star) + std::to_string(update->ntimestep) + pattern.substr(star + 1);
+}
+
+void FixLbImb::write_checkpoint(const std::string& path) {
+  try {
+    fluid_->checkpoint(path, {s_.dx, units_->dt(), s_.rho, units_->tau()});
+  } catch (const std::exception& e) {
+    char msg[1024];
+    std::snprintf(msg, sizeof msg, "Fix lb/imb: checkpoint failed: %s", e.what());
+    error->all(FLERR, msg);
+  }
+}
+
+double FixLbImb::compute_vector(int n) {
+  switch (n) {
+    case kFluidMass: return fluid_->mass() * s_.rho * cell_volume();
+    case kMaxVelocity: return fluid_->max_speed() * units_->velocity_factor();
+    case kMaxMachNumber: return fluid_->max_speed() / kLatticeSoundSpeed;
+    case kForceX:
+    case kForceY:
+    case kForceZ: return hydro_total_[n - kForceX];
+    case kLbSteps: return double(lb_steps_);
+    default: break;
+  }
+  const int source = (n - kFixedEntries) / 2;
+  if ((n - kFixedEntries) % 2 == 0)  // injected volume: mass added / rho_f
+    return fluid_->source_mass_added(source) * cell_volume();
+  // mean source pressure, p = cs2 (rho - rho0)
+  return (fluid_->source_mean_density(source) - 1.0) / 3.0 * units_->pressure_factor();
+}
+
+double FixLbImb::memory_usage() {
+  const double q = domain->dimension == 2 ? 9 : 19;
+  double cells = 0;
+  if (fluid_) {
+    const lbm::Box box = fluid_->owned_box();
+    cells = double(box.hi[0] - box.lo[0]) * (box.hi[1] - box.lo[1]) * (box.hi[2] - box.lo[2]);
+  }
+  return double(atom->nmax) * kHydroValues * sizeof(double) + 2.0 * q * cells * sizeof(double);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Per-atom held forces: migrate with atoms, sum ghost contributions into owners, restart.
+
+void FixLbImb::grow_arrays(int nmax) {
+  memory->grow(hydro_, nmax, kHydroValues, "lb/imb:hydro");
+  array_atom = hydro_;
+}
+
+void FixLbImb::copy_arrays(int i, int j, int) {
+  std::copy(hydro_[i], hydro_[i] + kHydroValues, hydro_[j]);
+}
+
+void FixLbImb::set_arrays(int i) { std::fill(hydro_[i], hydro_[i] + kHydroValues, 0.0); }
+
+int FixLbImb::pack_exchange(int i, double* buf) {
+  std::copy(hydro_[i], hydro_[i] + kHydroValues, buf);
+  return kHydroValues;
+}
+
+int FixLbImb::unpack_exchange(int nlocal, double* buf) {
+  std::copy(buf, buf + kHydroValues, hydro_[nlocal]);
+  return kHydroValues;
+}
+
+int FixLbImb::pack_restart(int i, double* buf) {
+  buf[0] = kHydroValues + 1;
+  std::copy(hydro_[i], hydro_[i] + kHydroValues, buf + 1);
+  return kHydroValues + 1;
+}
+
+void FixLbImb::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; ++i) m += int(extra[nlocal][m]);
+  std::copy(&extra[nlocal][m + 1], &extra[nlocal][m + 1] + kHydroValues, hydro_[nlocal]);
+}
+
+int FixLbImb::size_restart(int) { return kHydroValues + 1; }
+int FixLbImb::maxsize_restart() { return kHydroValues + 1; }
+
+int FixLbImb::pack_reverse_comm(int n, int first, double* buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int k = 0; k < kHydroValues; ++k) buf[m++] = hydro_[i][k];
+  return m;
+}
+
+void FixLbImb::unpack_reverse_comm(int n, int* list, double* buf) {
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < kHydroValues; ++k) hydro_[list[i]][k] += buf[m++];
+}
+
+// Global restart state: the LB step count and the fluid checkpoint written beside it.
+void FixLbImb::write_restart(FILE* fp) {
+  const std::string path = std::string("lbm_") + id + "_" + std::to_string(update->ntimestep) +
+                           ".chk";
+  write_checkpoint(path);
+  if (comm->me != 0) return;
+  char name[512] = {0};
+  std::snprintf(name, sizeof name, "%s", path.c_str());
+  const int size = int(sizeof(double) + sizeof name);
+  const double steps = double(lb_steps_);
+  std::fwrite(&size, sizeof(int), 1, fp);
+  std::fwrite(&steps, sizeof(double), 1, fp);
+  std::fwrite(name, sizeof name, 1, fp);
+}
+
+// The fluid continues from the checkpoint named in the restart file (its step count with it),
+// unless the input gives its own `restart` file.
+void FixLbImb::restart(char* buf) {
+  if (s_.restart_file.empty()) s_.restart_file = buf + sizeof(double);
+}

@@ -1,0 +1,125 @@
+/* fix lb/imb: a lattice Boltzmann fluid (lbm_lib) coupled to the grains of a LIGGGHTS run by
+   the Noble-Torczynski immersed moving boundary. Doc page: doc/fix_lb_imb.txt. */
+#ifdef FIX_CLASS
+
+FixStyle(lb/imb,FixLbImb)
+
+#else
+
+#ifndef BPLBM_FIX_LB_IMB_H
+#define BPLBM_FIX_LB_IMB_H
+
+#include <mpi.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fix.h"
+
+namespace lbm {
+class CoupledFluid;
+class Units;
+namespace io {
+class VtkSeriesWriter;
+}
+namespace mpi {
+class Decomposition;
+}
+}  // namespace lbm
+
+namespace LAMMPS_NS {
+
+class FixLbImb : public Fix {
+ public:
+  FixLbImb(class LAMMPS*, int, char**);
+  ~FixLbImb() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  int pack_reverse_comm(int, int, double*) override;
+  void unpack_reverse_comm(int, int*, double*) override;
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+
+  // Physical settings of the fix, as parsed (SI or the run's units).
+  struct Face {
+    int type = -1;  // lbm::BoundaryType, -1 = default (periodic if the box is, else wall)
+    double value[3] = {0, 0, 0};
+  };
+  struct Source {
+    std::string region;
+    bool pressure = true;  // else a volume rate
+    double value = 0;      // pressure [Pa] or volume rate [m^3/s]
+    double ramp = 0;       // pressure ramp time [s], 0 = at once
+  };
+  struct Settings {
+    double dx = 0, nu = 0, rho = 0, tau = 0, dt_lb = 0;
+    int collision = 0;  // lbm::CollisionModel
+    double magic = 3.0 / 16.0;
+    double les_cs = 0;
+    bool weighting_b2 = true;
+    int substeps = 0;  // 0 = auto
+    Face faces[6];
+    double body_acceleration[3] = {0, 0, 0};
+    bool buoyancy = true;
+    std::vector<Source> sources;
+    double radius_scale = 1;
+    double init_velocity[3] = {0, 0, 0};
+    double init_pressure = 0;
+    int vtk_every = 0;
+    std::string vtk_dir;
+    int checkpoint_every = 0;
+    std::string checkpoint_file;
+    std::string restart_file;
+    double thickness = 1;
+    int guard_every = 100;
+  };
+
+ private:
+  void parse(int narg, char** arg);
+  void create_fluid();
+  void print_setup_table();
+  void lattice_step();
+  void add_held_forces();
+  void build_sources();
+  void update_source_values();
+  double cell_volume() const;
+  void write_vtk();
+  void write_checkpoint(const std::string& path);
+  std::string checkpoint_name(const std::string& pattern) const;
+  void check_run_state();
+
+  Settings s_;
+  std::unique_ptr<lbm::Units> units_;
+  std::array<int, 3> cells_{1, 1, 1};
+  int substeps_ = 1;
+  std::unique_ptr<lbm::mpi::Decomposition> decomposition_;
+  MPI_Comm lattice_comm_ = MPI_COMM_NULL;
+  std::unique_ptr<lbm::CoupledFluid> fluid_;
+  std::unique_ptr<lbm::io::VtkSeriesWriter> vtk_;
+  std::vector<double> vtk_buffers_[3];  // density, pressure, velocity in physical units
+  long lb_steps_ = 0;
+  double** hydro_ = nullptr;    // per atom: force (3), torque (3), physical units, held
+  double hydro_total_[3] = {0, 0, 0};
+  double body_force_lattice_[3] = {0, 0, 0};
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
