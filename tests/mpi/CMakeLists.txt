@@ -19,3 +19,10 @@ if(BPLBM_WITH_MPI)
   bplbm_add_mpi_test(mpi_bitwise_test bitwise_test.cpp RANKS 2 4)
   bplbm_add_mpi_test(mpi_checkpoint_rank_change_test checkpoint_rank_change_test.cpp RANKS 4)
 endif()
+
+# Benchmark, not a test: mpirun -np 2 -x OMP_NUM_THREADS=1 tests/mpi/mpi_scaling_benchmark
+if(BPLBM_WITH_MPI)
+  add_executable(mpi_scaling_benchmark scaling_benchmark.cpp)
+  target_include_directories(mpi_scaling_benchmark PRIVATE ${BPLBM_TEST_COMMON})
+  target_link_libraries(mpi_scaling_benchmark PRIVATE lbm bplbm_flags)
+endif()
