@@ -398,13 +398,28 @@ void FixLbImb::post_force(int) {
 
 void FixLbImb::lattice_step() {
   update_source_values();
+  fluid_->step();
+  ++lb_steps_;
+  if (lb_steps_ % s_.guard_every == 0) check_fluid();
+}
+
+// Every `guard` LB steps: the Mach number, then NaN/Inf and runaway velocities (lbm's guard).
+// Either stops the run with a last VTK dump.
+void FixLbImb::check_fluid() {
+  char msg[1024];
+  const double mach = fluid_->max_speed() / kLatticeSoundSpeed;
+  if (mach > kMaxMach) {
+    if (vtk_) write_vtk();
+    std::snprintf(msg, sizeof msg,
+                  "Fix lb/imb: Mach number %.3g exceeds %.2g at LB step %ld (DEM step " BIGINT_FORMAT
+                  "): the lattice cannot represent this flow; reduce dt_lb (tau) or the "
+                  "velocities",
+                  mach, kMaxMach, lb_steps_, update->ntimestep);
+    error->all(FLERR, msg);
+  }
   std::string failure;
   try {
-    fluid_->step();
-    ++lb_steps_;
-    if (lb_steps_ % s_.guard_every == 0) {
-      fluid_->check_stability();
-    }
+    fluid_->check_stability();
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -412,22 +427,9 @@ void FixLbImb::lattice_step() {
     lbm::mpi::Communicator(lattice_comm_).throw_if_any_failed(failure);
   } catch (const std::exception& e) {
     if (vtk_) write_vtk();
-    char msg[1024];
     std::snprintf(msg, sizeof msg, "Fix lb/imb: %s (LB step %ld, DEM step " BIGINT_FORMAT ")",
                   e.what(), lb_steps_, update->ntimestep);
     error->all(FLERR, msg);
-  }
-  if (lb_steps_ % s_.guard_every == 0) {
-    const double mach = fluid_->max_speed() / kLatticeSoundSpeed;
-    if (mach > kMaxMach) {
-      if (vtk_) write_vtk();
-      char msg[512];
-      std::snprintf(msg, sizeof msg,
-                    "Fix lb/imb: Mach number %.3g exceeds %.2g at LB step %ld: the lattice "
-                    "cannot represent this flow; reduce dt_lb (tau) or the velocities",
-                    mach, kMaxMach, lb_steps_);
-      error->all(FLERR, msg);
-    }
   }
 }
 

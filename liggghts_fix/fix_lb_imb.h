@@ -95,6 +95,7 @@ class FixLbImb : public Fix {
   void create_fluid();
   void print_setup_table();
   void lattice_step();
+  void check_fluid();
   void add_held_forces();
   void build_sources();
   void update_source_values();
