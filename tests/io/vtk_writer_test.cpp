@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../mpi/flow_cases.hpp"
 #include "../mpi/test_cuts.hpp"
 #include "lbm/io/vtk_writer.hpp"
 #include "validation_result.hpp"
@@ -230,6 +231,46 @@ TEST(VtkSeries, RestartDropsStepsFromTheAbandonedRun) {
   EXPECT_EQ(entries[1].second, "run_000010.pvti");
   EXPECT_EQ(entries[2].second, "run_000020.pvti");
   EXPECT_EQ(entries[3].second, "run_000040.pvti");
+}
+
+// The output fields of a distributed solver, read back, equal a serial solver's values.
+TEST(VtkSeries, DistributedSolverFieldsMatchSerialRun) {
+  const Communicator comm;
+  bplbm::FlowCase c = bplbm::flow_case("channel_2d");
+  c.steps = 30;
+  auto fluid = bplbm::make_flow<lbm::D2Q9>(comm, c);
+  fluid->run(c.steps);
+  const std::string dir = test_directory(comm, "solver");
+  VtkSeriesWriter writer(comm, dir, "channel", fluid->decomposition());
+  const std::string file = writer.write(c.steps, 1.0, fluid->output_fields());
+  if (comm.rank() != 0) return;
+  auto serial = bplbm::make_flow<lbm::D2Q9>(Communicator::self(), c);
+  serial->run(c.steps);
+  vtkNew<vtkXMLPImageDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkCellData* data = reader->GetOutput()->GetCellData();
+  vtkDataArray* rho = data->GetArray("density");
+  vtkDataArray* p = data->GetArray("pressure");
+  vtkDataArray* u = data->GetArray("velocity");
+  vtkDataArray* solid = data->GetArray("solid_fraction");
+  ASSERT_TRUE(rho && p && u && solid);
+  ASSERT_EQ(rho->GetNumberOfTuples(), vtkIdType(c.size[0]) * c.size[1]);
+  long mismatches = 0, solid_cells = 0;
+  vtkIdType id = 0;
+  for (int y = 0; y < c.size[1]; ++y)
+    for (int x = 0; x < c.size[0]; ++x, ++id) {
+      const auto& s = serial->solver();
+      const auto v = s.velocity(x, y);
+      const bool is_solid = s.block().flag(x, y, 0) == lbm::solid;
+      solid_cells += is_solid;
+      mismatches += rho->GetComponent(id, 0) != s.density(x, y);
+      mismatches += p->GetComponent(id, 0) != s.pressure(x, y);
+      for (int a = 0; a < 3; ++a) mismatches += u->GetComponent(id, a) != v[a];
+      mismatches += solid->GetComponent(id, 0) != (is_solid ? 1.0 : 0.0);
+    }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(solid_cells, 50);  // the cylinder is in the file
 }
 
 // Error messages name the directory or the file that could not be written.

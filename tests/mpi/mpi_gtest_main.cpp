@@ -1,6 +1,14 @@
 // GoogleTest main for tests that run under mpirun (and also as one plain process): MPI is
-// initialised around the tests, and only rank 0 prints the test log.
+// initialised around the tests, and only rank 0 prints the test log. Without MPI
+// (LBM_WITH_MPI undefined) it is the plain GoogleTest main.
 #include <gtest/gtest.h>
+
+#ifndef LBM_WITH_MPI
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
+#else
 #include <mpi.h>
 
 int main(int argc, char** argv) {
@@ -18,3 +26,4 @@ int main(int argc, char** argv) {
   MPI_Finalize();
   return any_failed;
 }
+#endif
