@@ -13,6 +13,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace lbm {
 
 using Index = std::ptrdiff_t;
@@ -33,8 +37,25 @@ enum CellFlag : std::uint8_t {
 
 namespace detail {
 
+// Large arrays are aligned to 2 MiB and marked for transparent huge pages: the sweep streams
+// through 2 Q arrays at once, more pages than the TLB holds with 4 KiB pages.
+constexpr std::size_t huge_page = std::size_t(2) << 20;
+
+inline std::size_t alignment_for(std::size_t bytes) {
+  return bytes >= 4 * huge_page ? huge_page : 64;
+}
+
+inline void* allocate_bytes(std::size_t bytes) {
+  void* p = ::operator new (bytes, std::align_val_t{alignment_for(bytes)});
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (alignment_for(bytes) == huge_page) madvise(p, bytes, MADV_HUGEPAGE);  // a hint only
+#endif
+  return p;
+}
+
 struct AlignedFree {
-  void operator()(void* p) const { ::operator delete (p, std::align_val_t{64}); }
+  std::size_t bytes = 0;
+  void operator()(void* p) const { ::operator delete (p, std::align_val_t{alignment_for(bytes)}); }
 };
 
 // Rounds `n` elements up to whole cache lines and then to an odd number of cache lines, so that
@@ -137,8 +158,9 @@ class Block {
  private:
   template <class U>
   static std::unique_ptr<U[], detail::AlignedFree> allocate(Index n) {
-    void* p = ::operator new (sizeof(U) * n, std::align_val_t{64});
-    return std::unique_ptr<U[], detail::AlignedFree>(static_cast<U*>(p));
+    const std::size_t bytes = sizeof(U) * std::size_t(n);
+    return std::unique_ptr<U[], detail::AlignedFree>(static_cast<U*>(detail::allocate_bytes(bytes)),
+                                                     detail::AlignedFree{bytes});
   }
 
   // Zero both buffers and the flags row by row in the threads that will sweep them, so the

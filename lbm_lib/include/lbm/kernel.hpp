@@ -79,8 +79,7 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
             static_for<0, Q>([&](auto q) { simd::stream(dst + q * cells + i, f[q]); });
           } else {
             const int k0 = std::max(x0 - x, 0), k1 = std::min(x1 - x, W);
-            for (int q = 0; q < Q; ++q)
-              for (int k = k0; k < k1; ++k) dst[q * cells + i + k] = f[q][k];
+            static_for<0, Q>([&](auto q) { simd::store_lanes(dst + q * cells + i, f[q], k0, k1); });
           }
         }
       }

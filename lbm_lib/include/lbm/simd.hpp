@@ -15,14 +15,21 @@
 
 namespace lbm {
 
+#define LBM_INLINE inline __attribute__((always_inline))
+
+namespace detail {
+template <int Begin, class F, int... I>
+LBM_INLINE void static_for(F& f, std::integer_sequence<int, I...>) {
+  (f(std::integral_constant<int, Begin + I>{}), ...);
+}
+}  // namespace detail
+
 // Calls f(std::integral_constant<int, i>) for i in [Begin, End): straight-line code in which
-// lattice constants indexed by i fold away.
+// lattice constants indexed by i fold away. Each call is a distinct instantiation of f, so the
+// compiler inlines all of them (a loop over q would need full unrolling first).
 template <int Begin, int End, class F>
-inline void static_for(F&& f) {
-  if constexpr (Begin < End) {
-    f(std::integral_constant<int, Begin>{});
-    static_for<Begin + 1, End>(std::forward<F>(f));
-  }
+LBM_INLINE void static_for(F&& f) {
+  detail::static_for<Begin>(f, std::make_integer_sequence<int, End - Begin>{});
 }
 
 // acc += c * v for a compile-time integer c (0, +-1 cost nothing).
@@ -112,6 +119,22 @@ inline void stream(T* p, const V& v) {
   }
 #else
   std::memcpy(p, &v, sizeof(V));
+#endif
+}
+
+// Stores lanes [k0, k1) of a pack to p[k0..k1) (p: the position of lane 0).
+template <class V, class T>
+inline void store_lanes(T* p, const V& v, int k0, int k1) {
+#if defined(__AVX512F__)
+  const unsigned mask = ((1u << k1) - 1u) & ~((1u << k0) - 1u);
+  if constexpr (sizeof(V) == 64 && sizeof(T) == 8)
+    _mm512_mask_storeu_pd(p, __mmask8(mask), reinterpret_cast<const __m512d&>(v));
+  else
+    _mm512_mask_storeu_ps(p, __mmask16(mask), reinterpret_cast<const __m512&>(v));
+#else
+  alignas(64) T lanes[sizeof(V) / sizeof(T)];
+  std::memcpy(lanes, &v, sizeof(V));
+  for (int k = k0; k < k1; ++k) p[k] = lanes[k];
 #endif
 }
 

@@ -1,0 +1,316 @@
+// Memory-bandwidth probe and LBM kernel benchmark, one run, one JSON line per case.
+//
+//   lbm_roofline [--quick] [--threads N]
+//
+// 1. Probe (STREAM-like, bytes counted as in STREAM): copy, triad, triad with non-temporal
+//    stores, in-place update; on 1 thread and on all threads; best of several repetitions.
+// 2. LBM: full time steps of a periodic box (ghost fill + fused collide-stream), D2Q9 1024^2
+//    and D3Q19 128^3, double and float, BGK / TRT with LES and forcing on or off, on 1 thread
+//    (and the BGK cases on all threads). Roofline = best probe bandwidth at the same thread
+//    count / (2 Q sizeof(real)) bytes per update, the least traffic of any propagation scheme.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "json_line.hpp"
+#include "lbm/lbm.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+void set_threads(int n) {
+#ifdef _OPENMP
+  omp_set_num_threads(n);
+#else
+  (void)n;
+#endif
+}
+
+// --- bandwidth probe -------------------------------------------------------------------------
+
+struct Probe {
+  std::string name;
+  double bytes_per_element;
+  void (*kernel)(double* a, double* b, double* c, long n);
+};
+
+void copy_kernel(double* a, double* b, double*, long n) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) a[i] = b[i];
+}
+
+void triad_kernel(double* a, double* b, double* c, long n) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i];
+}
+
+void nt_triad_kernel(double* a, double* b, double* c, long n) {
+#if defined(__AVX512F__)
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; i += 8)
+    _mm512_stream_pd(
+        a + i, _mm512_fmadd_pd(_mm512_set1_pd(3.0), _mm512_load_pd(c + i), _mm512_load_pd(b + i)));
+  _mm_sfence();
+#elif defined(__AVX__)
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; i += 4)
+    _mm256_stream_pd(a + i,
+                     _mm256_add_pd(_mm256_load_pd(b + i),
+                                   _mm256_mul_pd(_mm256_set1_pd(3.0), _mm256_load_pd(c + i))));
+  _mm_sfence();
+#else
+  triad_kernel(a, b, c, n);
+#endif
+}
+
+void update_kernel(double* a, double*, double*, long n) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) a[i] = 1.0000001 * a[i];
+}
+
+struct Bandwidth {
+  double best_gbs = 0;
+  std::string best_probe;
+};
+
+// Best bandwidth per probe kernel over all calls (the probe runs between benchmark rounds).
+class BandwidthProbe {
+ public:
+  explicit BandwidthProbe(bool quick) : n_(quick ? (1L << 23) : (1L << 24)) {
+    a_ = alloc();
+    b_ = alloc();
+    c_ = alloc();
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n_; ++i) a_[i] = b_[i] = c_[i] = 1.0;
+  }
+
+  void round(int repetitions) {
+    for (std::size_t p = 0; p < probes_.size(); ++p)
+      for (int r = 0; r < repetitions; ++r) {
+        const auto t0 = Clock::now();
+        probes_[p].kernel(a_.get(), b_.get(), c_.get(), n_);
+        best_[p] = std::max(best_[p], probes_[p].bytes_per_element * n_ / seconds_since(t0) / 1e9);
+      }
+  }
+
+  Bandwidth emit(int threads) const {
+    Bandwidth result;
+    for (std::size_t p = 0; p < probes_.size(); ++p) {
+      bplbm::JsonLine()
+          .add("case", "bandwidth_" + probes_[p].name)
+          .add("threads", threads)
+          .add("gbs", best_[p])
+          .add("array_mib", int(n_ * sizeof(double) >> 20))
+          .emit();
+      if (best_[p] > result.best_gbs) result = {best_[p], probes_[p].name};
+    }
+    return result;
+  }
+
+ private:
+  using Array = std::unique_ptr<double[], lbm::detail::AlignedFree>;
+  Array alloc() const {
+    const std::size_t bytes = sizeof(double) * std::size_t(n_);
+    return Array(static_cast<double*>(lbm::detail::allocate_bytes(bytes)),
+                 lbm::detail::AlignedFree{bytes});
+  }
+  long n_;
+  Array a_, b_, c_;
+  std::vector<Probe> probes_{{"copy", 16, copy_kernel},
+                             {"triad", 24, triad_kernel},
+                             {"nt_triad", 24, nt_triad_kernel},
+                             {"inplace_update", 16, update_kernel}};
+  std::vector<double> best_ = std::vector<double>(4, 0.0);
+};
+
+// --- LBM kernel ------------------------------------------------------------------------------
+
+struct Variant {
+  const char* name;
+  lbm::CollisionModel model;
+  bool les, forcing;
+};
+
+const Variant variants[] = {
+    {"bgk", lbm::CollisionModel::bgk, false, false},
+    {"bgk_force", lbm::CollisionModel::bgk, false, true},
+    {"bgk_les", lbm::CollisionModel::bgk, true, false},
+    {"trt", lbm::CollisionModel::trt, false, false},
+    {"trt_force", lbm::CollisionModel::trt, false, true},
+    {"trt_les", lbm::CollisionModel::trt, true, false},
+    {"trt_les_force", lbm::CollisionModel::trt, true, true},
+};
+
+// One lattice and real type: a periodic block shared by all variants; each variant's kernel is
+// the one the Solver would pick (dispatch_features). A timed run is full steps: ghost fill +
+// collide-stream + swap, as Solver::step for a periodic box.
+template <class L, class T>
+class LatticeBench {
+ public:
+  using Kernel = void (*)(lbm::Block<L, T>&, const lbm::RowSpans&, const lbm::Relaxation<T>&);
+
+  LatticeBench(const lbm::Extent& n, const char* real, bool only_bgk)
+      : n_(n), real_(real), block_(n), fill_({true, true, true}) {
+    spans_.build(block_);
+    for (const Variant& v : variants) {
+      if (only_bgk && std::strcmp(v.name, "bgk") != 0) continue;
+      lbm::FluidConfig c;
+      c.tau = 0.6;
+      c.collision = v.model;
+      c.smagorinsky = v.les ? 0.1 : 0.0;
+      if (v.forcing) c.force = {1e-6, 0, 0};
+      Case k{&v, nullptr, {}, 0};
+      lbm::dispatch_features(c,
+                             [&](auto f) { k.kernel = &lbm::collide_stream<L, decltype(f), T>; });
+      k.relaxation.tau = T(c.tau);
+      k.relaxation.smagorinsky = T(c.smagorinsky);
+      for (int a = 0; a < 3; ++a) k.relaxation.force[a] = T(c.force[a]);
+      cases_.push_back(k);
+    }
+    // A smooth shear flow near equilibrium.
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x) {
+          const T u[3] = {T(0.01 * std::sin(0.05 * y)), T(0.01 * std::cos(0.05 * x)), T(0)};
+          T eq[L::Q];
+          lbm::cell::equilibrium<L>(T(1), u, eq);
+          for (int q = 0; q < L::Q; ++q) block_.src(q)[block_.index(x, y, z)] = eq[q];
+        }
+  }
+
+  // Times every variant once for about `seconds` each; keeps the best rate per variant.
+  void round(double seconds) {
+    for (Case& k : cases_) {
+      step(k);  // warm-up
+      long steps = 0;
+      const auto t0 = Clock::now();
+      do {
+        step(k);
+        ++steps;
+      } while (seconds_since(t0) < seconds);
+      const double cells = double(n_[0]) * n_[1] * n_[2];
+      k.best_mlups = std::max(k.best_mlups, cells * steps / seconds_since(t0) / 1e6);
+    }
+  }
+
+  void emit(int threads, const Bandwidth& bw) const {
+    const double bytes = 2.0 * L::Q * sizeof(T);
+    const double roofline = bw.best_gbs * 1e9 / bytes / 1e6;
+    const double bgk = cases_.front().best_mlups;
+    for (const Case& k : cases_) {
+      std::string key = std::string("roofline_") + L::name + "_" + real_ + "_" + k.variant->name;
+      if (threads > 1) key += "_threads";
+      bplbm::JsonLine()
+          .add("case", key)
+          .add("mlups", k.best_mlups)
+          .add("roofline_mlups", roofline)
+          .add("fraction", k.best_mlups / roofline)
+          .add("bandwidth_gbs", k.best_mlups * bytes / 1e3)
+          .add("bytes_per_update", int(bytes))
+          .add("probe_gbs", bw.best_gbs)
+          .add("probe", bw.best_probe)
+          .add("cost_vs_bgk", bgk / k.best_mlups - 1)
+          .add("threads", threads)
+          .add("size",
+               std::to_string(n_[0]) + "x" + std::to_string(n_[1]) + "x" + std::to_string(n_[2]))
+          .emit();
+    }
+  }
+
+ private:
+  struct Case {
+    const Variant* variant;
+    Kernel kernel;
+    lbm::Relaxation<T> relaxation;
+    double best_mlups;
+  };
+
+  void step(const Case& k) {
+    fill_.fill(block_);
+    k.kernel(block_, spans_, k.relaxation);
+    block_.swap();
+  }
+
+  lbm::Extent n_;
+  const char* real_;
+  lbm::Block<L, T> block_;
+  lbm::PeriodicGhostFill<L, T> fill_;
+  lbm::RowSpans spans_;
+  std::vector<Case> cases_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int all = max_threads();
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
+      all = std::atoi(argv[++i]);
+      if (all < 1) {
+        std::fprintf(stderr, "lbm_roofline: --threads %s must be >= 1\n", argv[i]);
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "usage: lbm_roofline [--quick] [--threads N]\n");
+      return 2;
+    }
+  }
+  // Rounds interleave the probe and every case, so bandwidth drift on a shared machine hits
+  // them alike; each reports its best round.
+  const int rounds = quick ? 2 : 4;
+  const double seconds = quick ? 0.1 : 0.4;
+  const int probe_repetitions = quick ? 3 : 5;
+  std::vector<int> thread_counts{1};
+  if (all > 1) thread_counts.push_back(all);
+  for (int t : thread_counts) {
+    set_threads(t);
+    const bool only_bgk = t > 1;  // threaded runs: scaling of the plain kernel only
+    BandwidthProbe probe(quick);
+    LatticeBench<lbm::D2Q9, double> d2_double({1024, 1024, 1}, "double", only_bgk);
+    LatticeBench<lbm::D2Q9, float> d2_float({1024, 1024, 1}, "float", only_bgk);
+    LatticeBench<lbm::D3Q19, double> d3_double({128, 128, 128}, "double", only_bgk);
+    LatticeBench<lbm::D3Q19, float> d3_float({128, 128, 128}, "float", only_bgk);
+    for (int r = 0; r < rounds; ++r) {
+      probe.round(probe_repetitions);
+      d2_double.round(seconds);
+      d2_float.round(seconds);
+      d3_double.round(seconds);
+      d3_float.round(seconds);
+    }
+    probe.round(probe_repetitions);
+    const Bandwidth bw = probe.emit(t);
+    d2_double.emit(t, bw);
+    d2_float.emit(t, bw);
+    d3_double.emit(t, bw);
+    d3_float.emit(t, bw);
+  }
+  return 0;
+}
