@@ -339,13 +339,13 @@ void FixBpmBond::write_restart(FILE* fp) {
   std::vector<double> list = {double(bonds_made_), counts[1], counts[2], counts[3],
                               double(broken_all_.size())};
   for (const BrokenBond& b : broken_all_) pack_break(b, list);
-  const int n = static_cast<int>(list.size());
-  fwrite(&n, sizeof(int), 1, fp);
-  fwrite(list.data(), sizeof(double), n, fp);
+  const int bytes = static_cast<int>(list.size() * sizeof(double));  // Modify reads bytes
+  fwrite(&bytes, sizeof(int), 1, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
 }
 
 void FixBpmBond::restart(char* buf) {
-  const double* list = reinterpret_cast<double*>(buf + sizeof(int));
+  const double* list = reinterpret_cast<double*>(buf);
   bonds_made_ = static_cast<int>(list[0]);
   // The totals go to rank 0; global_counts() sums over ranks.
   broken_tension_ = comm->me == 0 ? list[1] : 0.0;

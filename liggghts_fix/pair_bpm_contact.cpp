@@ -301,7 +301,9 @@ void PairBpmContact::compute(int eflag, int vflag) {
   const int* type = atom->type;
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
+  // The set-up evaluation of a run sees the positions of the last step again (or the initial
+  // ones): no tangential displacement has happened since the previous evaluation.
+  const double dt = update->setupflag ? 0.0 : update->dt;
 
   const bool bonding = store_->bonding_due();
   const int bond_group = store_->groupbit;

@@ -14,3 +14,5 @@ function(bpm_add_run_test name source)
 endfunction()
 
 bpm_add_run_test(bpm_two_particle_test two_particle_test.cpp validation)
+bpm_add_run_test(bpm_mpi_restart_test mpi_restart_test.cpp mpi validation)
+set_tests_properties(bpm_mpi_restart_test PROPERTIES PROCESSORS 2)

@@ -4,6 +4,8 @@
 #ifndef BPLBM_TESTS_BPM_RUN_HPP
 #define BPLBM_TESTS_BPM_RUN_HPP
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -66,6 +68,30 @@ inline std::string read_text(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// A 2D hexagonal packing of touching discs (diameter = spacing) as a LIGGGHTS data file (Atoms:
+// id type diameter density x y z): `rows` rows, even rows with `columns` discs from (x0, y0),
+// odd rows with columns - 1 shifted by half a spacing. Atom IDs follow the rows, so they are the
+// same on any number of ranks. Box [0, lx] x [0, ly] x [-spacing/2, spacing/2].
+inline bool write_hex_data(const std::string& path, int columns, int rows, double spacing,
+                           double x0, double y0, double lx, double ly, double density) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  const int natoms = (rows + 1) / 2 * columns + rows / 2 * (columns - 1);
+  std::fprintf(f, "hexagonal packing\n\n%d atoms\n1 atom types\n\n", natoms);
+  std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", lx, ly,
+               -0.5 * spacing, 0.5 * spacing);
+  int id = 0;
+  for (int j = 0; j < rows; ++j) {
+    const bool odd = j % 2 == 1;
+    for (int i = 0; i < columns - (odd ? 1 : 0); ++i) {
+      const double x = x0 + (i + (odd ? 0.5 : 0.0)) * spacing;
+      const double y = y0 + j * spacing * std::sqrt(3.0) / 2.0;
+      std::fprintf(f, "%d 1 %.17g %.17g %.17g %.17g 0\n", ++id, spacing, density, x, y);
+    }
+  }
+  return std::fclose(f) == 0 && id == natoms;
 }
 
 }  // namespace bpm_test
