@@ -86,7 +86,9 @@ FixLbImb::~FixLbImb() {
   if (lattice_comm_ != MPI_COMM_NULL) MPI_Comm_free(&lattice_comm_);
 }
 
-int FixLbImb::setmask() { return POST_FORCE; }
+int FixLbImb::setmask() {
+  return POST_FORCE;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Input
@@ -159,10 +161,11 @@ void FixLbImb::parse(int narg, char** arg) {
     } else if (!std::strcmp(key, "guard")) {
       s_.guard_every = args.integer_at_least("guard N", 1);
     } else {
-      args.fail("unknown keyword '%s' (allowed: dx, nu, rho, tau, dt_lb, collision, les, "
-                "weighting, substeps, bc, force, buoyancy, source, radius_scale, init, vtk, "
-                "checkpoint, restart, thickness, guard)",
-                key);
+      args.fail(
+          "unknown keyword '%s' (allowed: dx, nu, rho, tau, dt_lb, collision, les, "
+          "weighting, substeps, bc, force, buoyancy, source, radius_scale, init, vtk, "
+          "checkpoint, restart, thickness, guard)",
+          key);
     }
   }
   if (!have_dx || !have_nu || !have_rho)
@@ -177,6 +180,8 @@ void FixLbImb::parse(int narg, char** arg) {
 // Setup
 
 void FixLbImb::init() {
+  if (atom->map_style == 0)
+    error->all(FLERR, "Fix lb/imb needs an atom map: add 'atom_modify map array'");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix lb/imb needs ghost atom velocities: add 'communicate single vel yes'");
   if (domain->triclinic) error->all(FLERR, "Fix lb/imb does not support triclinic boxes");
@@ -228,7 +233,7 @@ void FixLbImb::init() {
     if (n < comm->procgrid[a]) {
       std::snprintf(msg, sizeof msg,
                     "Fix lb/imb: %ld cells along %c cannot be split over %d processors", n,
-                    "xyz"[a], comm->procgrid[a]);
+                    "xyz"[a], comm -> procgrid[a]);
       error->all(FLERR, msg);
     }
     cells_[a] = int(n);
@@ -270,9 +275,9 @@ void FixLbImb::create_fluid() {
           cells_[a], std::vector<double>(split[a] + 1, split[a] + grid[a]));
     for (int side = 0; side < 2; ++side) {
       const Face& f = s_.faces[2 * a + side];
-      const int type = f.type >= 0 ? f.type
-                                   : int(periodic[a] ? lbm::BoundaryType::periodic
-                                                     : lbm::BoundaryType::wall);
+      const int type =
+          f.type >= 0 ? f.type
+                      : int(periodic[a] ? lbm::BoundaryType::periodic : lbm::BoundaryType::wall);
       if ((type == int(lbm::BoundaryType::periodic)) != periodic[a]) {
         char msg[256];
         std::snprintf(msg, sizeof msg,
@@ -299,6 +304,8 @@ void FixLbImb::create_fluid() {
   for (int a = 0; a < 3; ++a) setup.fluid.force[a] = body_force_lattice_[a];
   setup.fluid.guard_interval = 0;  // the fix runs the guard itself, every `guard` LB steps
   setup.faces = faces;
+  setup.weighting =
+      s_.weighting_b2 ? lbm::imb::Weighting::noble_torczynski : lbm::imb::Weighting::fraction;
   setup.initial_density = 1.0 + 3.0 * units_->to_lattice_pressure(s_.init_pressure);
   for (int a = 0; a < 3; ++a)
     setup.initial_velocity[a] = units_->to_lattice_velocity(s_.init_velocity[a]);
@@ -309,13 +316,16 @@ void FixLbImb::create_fluid() {
     fluid_ = lbm::make_coupled_fluid(setup, lattice, *decomposition_);
     if (!s_.restart_file.empty()) {
       lb_steps_ = fluid_->restore(s_.restart_file, {s_.dx, units_->dt(), s_.rho, units_->tau()});
+      if (comm->me == 0 && screen)
+        std::fprintf(screen, "fix lb/imb %s: fluid restored from %s at LB step %ld\n", id,
+                     s_.restart_file.c_str(), lb_steps_);
     }
     if (s_.vtk_every > 0) {
       lbm::io::VtkGeometry geometry;
       for (int a = 0; a < 3; ++a) geometry.origin[a] = domain->boxlo[a] + 0.5 * s_.dx;
       geometry.spacing = s_.dx;
-      vtk_ = std::make_unique<lbm::io::VtkSeriesWriter>(lattice, s_.vtk_dir, id,
-                                                        *decomposition_, geometry);
+      vtk_ = std::make_unique<lbm::io::VtkSeriesWriter>(lattice, s_.vtk_dir, id, *decomposition_,
+                                                        geometry);
     }
   } catch (const std::exception& e) {
     char msg[1024];
@@ -396,11 +406,60 @@ void FixLbImb::post_force(int) {
     write_checkpoint(checkpoint_name(s_.checkpoint_file));
 }
 
+// One LB step: grains -> lattice, fluid step, IMB loads -> per-atom held forces. Ranks map the
+// cells they own; ghost grains' partial loads are summed into their owners.
 void FixLbImb::lattice_step() {
   update_source_values();
+  map_grains();
   fluid_->step();
   ++lb_steps_;
   if (lb_steps_ % s_.guard_every == 0) check_fluid();
+
+  const int all = atom->nlocal + atom->nghost;
+  for (int i = 0; i < all; ++i) std::fill(hydro_[i], hydro_[i] + kHydroValues, 0.0);
+  // Lattice -> run units: force rho dx^(D+1)/dt^2 (2D: per unit thickness, times thickness);
+  // torque one more dx.
+  const double force_unit =
+      units_->force_factor(domain->dimension) * (domain->dimension == 2 ? s_.thickness : 1.0);
+  const auto& loads = fluid_->loads();
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    double* h = hydro_[grain_atom_[k]];
+    for (int a = 0; a < 3; ++a) {
+      h[a] = loads[k].force[a] * force_unit;
+      h[3 + a] = loads[k].torque[a] * force_unit * s_.dx;
+    }
+  }
+  comm->reverse_comm_fix(this);
+}
+
+// Every grain of the group once (its owned copy, or one ghost copy: atom->map), in lattice
+// units: centre with cell centres at integers, radius scaled by radius_scale.
+void FixLbImb::map_grains() {
+  const int all = atom->nlocal + atom->nghost;
+  const double to_cells = 1.0 / s_.dx;
+  const double to_lattice_speed = units_->dt() / s_.dx;
+  std::vector<lbm::imb::Particle> grains;
+  grain_atom_.clear();
+  for (int i = 0; i < all; ++i) {
+    if (!(atom->mask[i] & groupbit) || atom->map(atom->tag[i]) != i) continue;
+    lbm::imb::Particle p;
+    p.id = atom->tag[i];
+    for (int a = 0; a < domain->dimension; ++a) {
+      p.centre[a] = (atom->x[i][a] - domain->boxlo[a]) * to_cells - 0.5;
+      p.velocity[a] = atom->v[i][a] * to_lattice_speed;
+    }
+    for (int a = 0; a < 3; ++a) p.angular_velocity[a] = atom->omega[i][a] * units_->dt();
+    p.radius = atom->radius[i] * s_.radius_scale * to_cells;
+    grains.push_back(p);
+    grain_atom_.push_back(i);
+  }
+  try {
+    fluid_->set_particles(std::move(grains));
+  } catch (const std::exception& e) {
+    char msg[1024];
+    std::snprintf(msg, sizeof msg, "Fix lb/imb: %s", e.what());
+    error->one(FLERR, msg);
+  }
 }
 
 // Every `guard` LB steps: the Mach number, then NaN/Inf and runaway velocities (lbm's guard).
@@ -410,11 +469,12 @@ void FixLbImb::check_fluid() {
   const double mach = fluid_->max_speed() / kLatticeSoundSpeed;
   if (mach > kMaxMach) {
     if (vtk_) write_vtk();
-    std::snprintf(msg, sizeof msg,
-                  "Fix lb/imb: Mach number %.3g exceeds %.2g at LB step %ld (DEM step " BIGINT_FORMAT
-                  "): the lattice cannot represent this flow; reduce dt_lb (tau) or the "
-                  "velocities",
-                  mach, kMaxMach, lb_steps_, update->ntimestep);
+    std::snprintf(
+        msg, sizeof msg,
+        "Fix lb/imb: Mach number %.3g exceeds %.2g at LB step %ld (DEM step " BIGINT_FORMAT
+        "): the lattice cannot represent this flow; reduce dt_lb (tau) or the "
+        "velocities",
+        mach, kMaxMach, lb_steps_, update->ntimestep);
     error->all(FLERR, msg);
   }
   std::string failure;
@@ -463,8 +523,8 @@ void FixLbImb::build_sources() {
         for (long x = box.lo[0]; x < box.hi[0]; ++x) {
           const double px = domain->boxlo[0] + (double(x) + 0.5) * s_.dx;
           const double py = domain->boxlo[1] + (double(y) + 0.5) * s_.dx;
-          const double pz = domain->dimension == 2 ? 0.0
-                                                   : domain->boxlo[2] + (double(z) + 0.5) * s_.dx;
+          const double pz =
+              domain->dimension == 2 ? 0.0 : domain->boxlo[2] + (double(z) + 0.5) * s_.dx;
           if (region->match(px, py, pz)) out.cells.push_back({int(x), int(y), int(z)});
         }
     long mine = long(out.cells.size());
@@ -508,15 +568,17 @@ void FixLbImb::write_vtk() {
   // lbm_lib works in lattice units; ParaView gets the run's physical units.
   std::vector<lbm::io::FieldView> fields = fluid_->output_fields();
   const lbm::Box box = fluid_->owned_box();
-  const std::size_t n = std::size_t((box.hi[0] - box.lo[0]) * (box.hi[1] - box.lo[1]) *
-                                    (box.hi[2] - box.lo[2]));
+  const std::size_t n =
+      std::size_t((box.hi[0] - box.lo[0]) * (box.hi[1] - box.lo[1]) * (box.hi[2] - box.lo[2]));
   for (lbm::io::FieldView& field : fields) {
     double scale = 1.0;
     if (field.name == "density") scale = s_.rho;
     if (field.name == "pressure") scale = units_->pressure_factor();
     if (field.name == "velocity") scale = units_->velocity_factor();
     if (scale == 1.0) continue;
-    std::vector<double>& buffer = vtk_buffers_[field.name == "density" ? 0 : field.name == "pressure" ? 1 : 2];
+    std::vector<double>& buffer = vtk_buffers_[field.name == "density"    ? 0
+                                               : field.name == "pressure" ? 1
+                                                                          : 2];
     const std::size_t count = n * std::size_t(field.stride_x);
     buffer.assign(field.components[0], field.components[0] + count);
     for (double& v : buffer) v *= scale;
@@ -524,9 +586,8 @@ void FixLbImb::write_vtk() {
       field.components[c] = buffer.data() + (field.components[c] - field.components[0]);
   }
   try {
-    vtk_->write(update->ntimestep, update->atime + (update->ntimestep - update->atimestep) *
-                                                       update->dt,
-                fields);
+    vtk_->write(update->ntimestep,
+                update->atime + (update->ntimestep - update->atimestep) * update->dt, fields);
   } catch (const std::exception& e) {
     char msg[1024];
     std::snprintf(msg, sizeof msg, "Fix lb/imb: vtk output failed: %s", e.what());
@@ -552,14 +613,20 @@ void FixLbImb::write_checkpoint(const std::string& path) {
 
 double FixLbImb::compute_vector(int n) {
   switch (n) {
-    case kFluidMass: return fluid_->mass() * s_.rho * cell_volume();
-    case kMaxVelocity: return fluid_->max_speed() * units_->velocity_factor();
-    case kMaxMachNumber: return fluid_->max_speed() / kLatticeSoundSpeed;
+    case kFluidMass:
+      return fluid_->mass() * s_.rho * cell_volume();
+    case kMaxVelocity:
+      return fluid_->max_speed() * units_->velocity_factor();
+    case kMaxMachNumber:
+      return fluid_->max_speed() / kLatticeSoundSpeed;
     case kForceX:
     case kForceY:
-    case kForceZ: return hydro_total_[n - kForceX];
-    case kLbSteps: return double(lb_steps_);
-    default: break;
+    case kForceZ:
+      return hydro_total_[n - kForceX];
+    case kLbSteps:
+      return double(lb_steps_);
+    default:
+      break;
   }
   const int source = (n - kFixedEntries) / 2;
   if ((n - kFixedEntries) % 2 == 0)  // injected volume: mass added / rho_f
@@ -590,7 +657,9 @@ void FixLbImb::copy_arrays(int i, int j, int) {
   std::copy(hydro_[i], hydro_[i] + kHydroValues, hydro_[j]);
 }
 
-void FixLbImb::set_arrays(int i) { std::fill(hydro_[i], hydro_[i] + kHydroValues, 0.0); }
+void FixLbImb::set_arrays(int i) {
+  std::fill(hydro_[i], hydro_[i] + kHydroValues, 0.0);
+}
 
 int FixLbImb::pack_exchange(int i, double* buf) {
   std::copy(hydro_[i], hydro_[i] + kHydroValues, buf);
@@ -615,14 +684,20 @@ void FixLbImb::unpack_restart(int nlocal, int nth) {
   std::copy(&extra[nlocal][m + 1], &extra[nlocal][m + 1] + kHydroValues, hydro_[nlocal]);
 }
 
-int FixLbImb::size_restart(int) { return kHydroValues + 1; }
-int FixLbImb::maxsize_restart() { return kHydroValues + 1; }
+int FixLbImb::size_restart(int) {
+  return kHydroValues + 1;
+}
+int FixLbImb::maxsize_restart() {
+  return kHydroValues + 1;
+}
 
+// LIGGGHTS 3.8's Comm::reverse_comm_fix multiplies the return value by the atom count for its
+// message sizes: return the values per atom, not the total (unlike LAMMPS).
 int FixLbImb::pack_reverse_comm(int n, int first, double* buf) {
   int m = 0;
   for (int i = first; i < first + n; ++i)
     for (int k = 0; k < kHydroValues; ++k) buf[m++] = hydro_[i][k];
-  return m;
+  return kHydroValues;
 }
 
 void FixLbImb::unpack_reverse_comm(int n, int* list, double* buf) {
@@ -633,8 +708,8 @@ void FixLbImb::unpack_reverse_comm(int n, int* list, double* buf) {
 
 // Global restart state: the LB step count and the fluid checkpoint written beside it.
 void FixLbImb::write_restart(FILE* fp) {
-  const std::string path = std::string("lbm_") + id + "_" + std::to_string(update->ntimestep) +
-                           ".chk";
+  const std::string path =
+      std::string("lbm_") + id + "_" + std::to_string(update->ntimestep) + ".chk";
   write_checkpoint(path);
   if (comm->me != 0) return;
   char name[512] = {0};

@@ -2,7 +2,7 @@
    the Noble-Torczynski immersed moving boundary. Doc page: doc/fix_lb_imb.txt. */
 #ifdef FIX_CLASS
 
-FixStyle(lb/imb,FixLbImb)
+FixStyle(lb / imb, FixLbImb)
 
 #else
 
@@ -95,6 +95,7 @@ class FixLbImb : public Fix {
   void create_fluid();
   void print_setup_table();
   void lattice_step();
+  void map_grains();
   void check_fluid();
   void add_held_forces();
   void build_sources();
@@ -115,7 +116,8 @@ class FixLbImb : public Fix {
   std::unique_ptr<lbm::io::VtkSeriesWriter> vtk_;
   std::vector<double> vtk_buffers_[3];  // density, pressure, velocity in physical units
   long lb_steps_ = 0;
-  double** hydro_ = nullptr;    // per atom: force (3), torque (3), physical units, held
+  std::vector<int> grain_atom_;  // atom index of each grain given to the fluid
+  double** hydro_ = nullptr;     // per atom: force (3), torque (3), physical units, held
   double hydro_total_[3] = {0, 0, 0};
   double body_force_lattice_[3] = {0, 0, 0};
 };

@@ -15,16 +15,20 @@ class CoupledFluidOn final : public CoupledFluid {
  public:
   CoupledFluidOn(const CoupledFluidSetup& setup, const mpi::Communicator& comm,
                  const mpi::Decomposition& decomposition)
-      : fluid_(comm, decomposition, setup.fluid) {
-    validate(setup.faces, L::D);
-    for (int f = 0; f < 6; ++f) solver().set_face(Face(f), setup.faces[f]);
+      : fluid_(comm, decomposition, setup.fluid), imb_(init_faces(setup), setup.weighting) {
     solver().initialize_uniform(setup.initial_density, setup.initial_velocity);
-    solver().add_sweep([this](Solver<L>& s) { apply_sources(s); });
+    solver().add_sweep([this](Solver<L>& s) { apply_sources(s); });  // after the IMB sweep
   }
 
   const char* lattice_name() const override { return L::name; }
   long time_step() const override { return fluid_.time_step(); }
   void step() override { fluid_.run(1); }
+
+  void set_particles(std::vector<imb::Particle> particles) override {
+    imb_.set_particles(std::move(particles));
+  }
+  const std::vector<imb::ParticleLoad>& loads() const override { return imb_.loads(); }
+  std::size_t covered_cells() const override { return imb_.covered_cells(); }
 
   void set_sources(std::vector<FluidSource> sources) override {
     const Box box = owned_box();
@@ -32,9 +36,8 @@ class CoupledFluidOn final : public CoupledFluid {
       for (const auto& c : s.cells)
         for (int a = 0; a < 3; ++a)
           if (c[a] < box.lo[a] || c[a] >= box.hi[a])
-            throw std::invalid_argument("lbm::CoupledFluid: source cell (" +
-                                        std::to_string(c[0]) + ", " + std::to_string(c[1]) +
-                                        ", " + std::to_string(c[2]) +
+            throw std::invalid_argument("lbm::CoupledFluid: source cell (" + std::to_string(c[0]) +
+                                        ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
                                         ") is not owned by this rank");
     sources_ = std::move(sources);
     mass_added_.assign(sources_.size(), 0.0);
@@ -82,6 +85,13 @@ class CoupledFluidOn final : public CoupledFluid {
  private:
   Solver<L>& solver() { return fluid_.solver(); }
 
+  // Sets the faces before the IMB reads them (it maps periodic images along periodic faces).
+  Solver<L>& init_faces(const CoupledFluidSetup& setup) {
+    validate(setup.faces, L::D);
+    for (int f = 0; f < 6; ++f) solver().set_face(Face(f), setup.faces[f]);
+    return solver();
+  }
+
   std::array<int, 3> to_local(const std::array<int, 3>& cell) const {
     const auto& offset = fluid_.solver().block().offset();
     return {int(cell[0] - offset[0]), int(cell[1] - offset[1]), int(cell[2] - offset[2])};
@@ -126,6 +136,7 @@ class CoupledFluidOn final : public CoupledFluid {
   }
 
   mpi::DistributedSolver<L> fluid_;
+  imb::ImmersedBoundary<L> imb_;
   std::vector<FluidSource> sources_;
   std::vector<double> mass_added_;
 };
@@ -135,7 +146,8 @@ class CoupledFluidOn final : public CoupledFluid {
 std::unique_ptr<CoupledFluid> make_coupled_fluid(const CoupledFluidSetup& setup,
                                                  const mpi::Communicator& comm,
                                                  const mpi::Decomposition& decomposition) {
-  if (setup.dimension == 2) return std::make_unique<CoupledFluidOn<D2Q9>>(setup, comm, decomposition);
+  if (setup.dimension == 2)
+    return std::make_unique<CoupledFluidOn<D2Q9>>(setup, comm, decomposition);
   if (setup.dimension == 3)
     return std::make_unique<CoupledFluidOn<D3Q19>>(setup, comm, decomposition);
   throw std::invalid_argument("lbm::make_coupled_fluid: dimension = " +

@@ -20,16 +20,17 @@ struct Run {
   std::string text;  // everything it printed
 };
 
-// Runs `bplbm -in script -var k v ...` on `ranks` MPI ranks in a fresh directory
-// BPLBM_WORKDIR/name.
+// Runs `bplbm -in script -var k v ...` on `ranks` MPI ranks in the directory
+// BPLBM_WORKDIR/name, emptied first unless `keep_directory` (to continue from its files).
 inline Run run_bplbm(const std::string& name, const std::string& script, const Vars& vars = {},
-                     int ranks = 1) {
+                     int ranks = 1, bool keep_directory = false) {
   Run run;
   run.dir = std::string(BPLBM_WORKDIR) + "/" + name;
   std::ostringstream cmd;
-  cmd << "rm -rf '" << run.dir << "' && mkdir -p '" << run.dir << "' && cd '" << run.dir
-      << "' && ";
-  if (ranks > 1) cmd << BPLBM_MPIEXEC << " --allow-run-as-root --oversubscribe -np " << ranks << " ";
+  if (!keep_directory) cmd << "rm -rf '" << run.dir << "' && ";
+  cmd << "mkdir -p '" << run.dir << "' && cd '" << run.dir << "' && ";
+  if (ranks > 1)
+    cmd << BPLBM_MPIEXEC << " --allow-run-as-root --oversubscribe -np " << ranks << " ";
   cmd << "'" << BPLBM_BINARY << "' -in '" << script << "' -log log.txt";
   for (const auto& [key, value] : vars) cmd << " -var " << key << " " << value;
   cmd << " > screen.txt 2>&1";
@@ -57,6 +58,20 @@ inline std::vector<double> numbers_after(const std::string& text, const std::str
     }
   }
   return values;
+}
+
+// The rows of numbers of a text file; lines starting with '#' are skipped.
+inline std::vector<std::vector<double>> read_table(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::vector<double> row;
+    for (double v; words >> v;) row.push_back(v);
+    if (!row.empty()) rows.push_back(row);
+  }
+  return rows;
 }
 
 // The last lines of `text`, for failure messages.

@@ -5,7 +5,8 @@ bplbm_add_gtest(fix_lb_imb_validation SOURCES fix_validation_test.cpp LABELS val
                 TIMEOUT 900)
 target_compile_definitions(fix_lb_imb_validation PRIVATE
   BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_EXAMPLES="${FIX_EXAMPLES}"
-  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+  BPLBM_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Every bad input gives a clear ERROR naming the value, on 1 and 2 ranks (no crash, no hang).
 set(bad_cases

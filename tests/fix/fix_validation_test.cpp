@@ -2,6 +2,10 @@
 // each prints its result line, compared here with the reference at the tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "bplbm_run.hpp"
 #include "validation_result.hpp"
 
@@ -23,6 +27,86 @@ TEST(FixLbImb, PoiseuilleChannelIsExact) {
           .add("source", "plane Poiseuille u = g y (H - y) / (2 nu)")
           .add("resolution", "20 cells across the channel")
           .add("command", "bplbm -in examples/validation/fix_poiseuille/in.poiseuille")));
+}
+
+}  // namespace
+
+namespace {
+
+const std::string settling = examples + "/settling_disc_faxen/in.settling_disc";
+
+// A disc settling midway between walls 4 diameters apart at Re ~ 0.003, 20 cells per diameter:
+// terminal velocity within 3% of Faxen's wall-corrected Stokes value (REFERENCES.md).
+TEST(FixLbImb, SettlingDiscMatchesFaxen) {
+  bplbm::Stopwatch clock;
+  const auto run = bplbm_test::run_bplbm("faxen", settling, {{"t_end", "0.1"}});
+  ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+  const auto v = bplbm_test::numbers_after(run.text, "settling_disc_faxen_w4 u_terminal");
+  ASSERT_EQ(v.size(), 2u) << bplbm_test::tail(run.text);
+  EXPECT_TRUE(bplbm::report_relative(
+      "settling_disc_faxen_w4", "u_terminal", v[0], v[1], 0.03, clock.seconds(),
+      bplbm::JsonLine()
+          .add("source", "Faxen wall correction, W = 4: K = 1.7534 (REFERENCES.md)")
+          .add("resolution", "20 cells per diameter, 80 x 160 lattice, t = 0.1 s")
+          .add("command", "bplbm -in examples/validation/settling_disc_faxen/in.settling_disc")));
+}
+
+// The same settling run on 1, 2 and 4 ranks: the trajectories agree to round-off (the DEM and
+// the partial IMB loads are summed in a different order across ranks).
+TEST(FixLbImb, SettlingTrajectoryIndependentOfRankCount) {
+  bplbm::Stopwatch clock;
+  std::vector<std::vector<std::vector<double>>> trajectories;
+  for (int ranks : {1, 2, 4}) {
+    const auto run = bplbm_test::run_bplbm("ranks" + std::to_string(ranks), settling,
+                                           {{"t_end", "0.02"}}, ranks);
+    ASSERT_EQ(run.status, 0) << ranks << " ranks:\n" << bplbm_test::tail(run.text);
+    trajectories.push_back(bplbm_test::read_table(run.dir + "/trajectory.txt"));
+    ASSERT_FALSE(trajectories.back().empty());
+  }
+  double worst = 0;
+  for (std::size_t r = 1; r < trajectories.size(); ++r) {
+    ASSERT_EQ(trajectories[r].size(), trajectories[0].size());
+    for (std::size_t i = 0; i < trajectories[0].size(); ++i)
+      for (std::size_t k = 0; k < trajectories[0][i].size(); ++k) {
+        const double a = trajectories[0][i][k], b = trajectories[r][i][k];
+        if (a != b)
+          worst = std::max(worst, std::fabs(a - b) / std::max(std::fabs(a), std::fabs(b)));
+      }
+  }
+  EXPECT_TRUE(bplbm::report_absolute(
+      "settling_mpi_identical", "max_rel_difference_1_2_4_ranks", worst, 0.0, 1e-9, clock.seconds(),
+      bplbm::JsonLine()
+          .add("source", "the 1-rank run")
+          .add("command",
+               "mpirun -np N bplbm -in examples/validation/settling_disc_faxen/"
+               "in.settling_disc -var t_end 0.02")));
+}
+
+// N steps + write_restart + read_restart + N steps continue exactly as 2N steps in one run:
+// the fluid comes back from the checkpoint written beside the restart file, the held grain
+// forces from the per-atom restart data.
+TEST(FixLbImb, RestartContinuesIdentically) {
+  bplbm::Stopwatch clock;
+  const std::string script = std::string(BPLBM_TESTS) + "/in.restart_settling";
+  const auto whole = bplbm_test::run_bplbm("restart_whole", script, {{"phase", "0"}});
+  ASSERT_EQ(whole.status, 0) << bplbm_test::tail(whole.text);
+  const auto first = bplbm_test::run_bplbm("restart_split", script, {{"phase", "1"}});
+  ASSERT_EQ(first.status, 0) << bplbm_test::tail(first.text);
+  const auto second =
+      bplbm_test::run_bplbm("restart_split", script, {{"phase", "2"}}, 1, /*keep_directory=*/true);
+  ASSERT_EQ(second.status, 0) << bplbm_test::tail(second.text);
+  const auto a = bplbm_test::numbers_after(whole.text, "final");
+  const auto b = bplbm_test::numbers_after(second.text, "final");
+  ASSERT_EQ(a.size(), 6u) << bplbm_test::tail(whole.text);
+  ASSERT_EQ(b.size(), a.size()) << bplbm_test::tail(second.text);
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k] != b[k]) worst = std::max(worst, std::fabs(a[k] - b[k]) / std::fabs(a[k]));
+  EXPECT_TRUE(bplbm::report_absolute(
+      "fix_restart_identical", "max_rel_difference", worst, 0.0, 0.0, clock.seconds(),
+      bplbm::JsonLine()
+          .add("source", "the uninterrupted run (x, y, vx, vy, omega_z, fluid mass; 15 digits)")
+          .add("command", "bplbm -in tests/fix/in.restart_settling -var phase 0|1|2")));
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 //
 //   auto fluid = lbm::make_coupled_fluid(setup, comm, decomposition);
 //   fluid->set_sources(...);             // optional: pressure-held or rate-fed cell sets
-//   for (...) { fluid->step(); ... fluid->mass(); }
+//   for (...) { fluid->set_particles(grains); fluid->step(); use(fluid->loads()); }
 #ifndef LBM_COUPLED_FLUID_HPP
 #define LBM_COUPLED_FLUID_HPP
 
@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "lbm/boundary.hpp"
+#include "lbm/imb/immersed_boundary.hpp"
+#include "lbm/imb/particle.hpp"
 #include "lbm/io/checkpoint.hpp"
 #include "lbm/io/field_view.hpp"
 #include "lbm/mpi/communicator.hpp"
@@ -39,6 +41,7 @@ struct CoupledFluidSetup {
   int dimension = 3;  // 2: D2Q9, 3: D3Q19
   FluidConfig fluid;
   FaceSpecs faces;
+  imb::Weighting weighting = imb::Weighting::noble_torczynski;
   double initial_density = 1.0;
   std::array<double, 3> initial_velocity{0, 0, 0};
 };
@@ -51,6 +54,15 @@ class CoupledFluid {
   virtual long time_step() const = 0;
   // One time step of the whole fluid (collective).
   virtual void step() = 0;
+
+  // The particles for the following steps (lattice units, global lattice coordinates with cell
+  // centres at integers; any image of a periodic particle, each particle once). Only the
+  // cells this rank owns are mapped, so a particle covering several blocks is given to each.
+  virtual void set_particles(std::vector<imb::Particle> particles) = 0;
+  // Force and torque on each particle from the last step, in set_particles order: the part of
+  // the load that comes from this rank's cells (sum over ranks for the total).
+  virtual const std::vector<imb::ParticleLoad>& loads() const = 0;
+  virtual std::size_t covered_cells() const = 0;
 
   // Replaces the sources (not collective). Source s's density (pressure kind) or mass rate
   // (rate kind) can be changed later with `set_source_value(s, v)`, e.g. for a pressure ramp.

@@ -1,0 +1,152 @@
+// Solid fraction of a lattice cell covered by a disc (2D, exact) or a sphere (3D, quadrature of
+// the exact 2D slice areas). Lengths are in lattice units; a cell is the unit square/cube
+// [lo, lo + 1] per axis, and coordinates are relative to the particle centre.
+#ifndef LBM_IMB_SOLID_FRACTION_HPP
+#define LBM_IMB_SOLID_FRACTION_HPP
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace lbm::imb {
+
+namespace detail {
+
+constexpr double pi = 3.14159265358979323846;
+
+// G(x) = int_0^x sqrt(r^2 - t^2) dt for |x| <= r (clamped outside).
+inline double half_chord_integral(double x, double r) {
+  x = std::clamp(x, -r, r);
+  return 0.5 * (x * std::sqrt(r * r - x * x) + r * r * std::asin(x / r));
+}
+
+// Area of the disc |p| < r above the line y = b.
+inline double disc_above(double b, double r) {
+  return 0.5 * pi * r * r - 2.0 * half_chord_integral(b, r);
+}
+
+// Area of the disc |p| < r in the quadrant {x >= a, y >= b} with a, b >= 0:
+// int_a^{xm} (sqrt(r^2 - x^2) - b) dx, xm = sqrt(r^2 - b^2).
+inline double disc_corner_positive(double a, double b, double r) {
+  if (a * a + b * b >= r * r) return 0.0;
+  const double xm = std::sqrt(r * r - b * b);
+  return half_chord_integral(xm, r) - half_chord_integral(a, r) - b * (xm - a);
+}
+
+// Area of the disc |p| < r in the quadrant {x >= a, y >= b}, any signs: a negative bound is
+// reflected, {x >= a} = everything minus {x >= -a} mirrored.
+inline double disc_corner(double a, double b, double r) {
+  if (a < 0.0) return disc_above(b, r) - disc_corner(-a, b, r);
+  if (b < 0.0) return disc_above(a, r) - disc_corner(a, -b, r);
+  return disc_corner_positive(a, b, r);
+}
+
+}  // namespace detail
+
+// Exact area of the disc of radius r centred at the origin inside [x0, x1] x [y0, y1]
+// (inclusion-exclusion over the four corner quadrants).
+inline double disc_rectangle_area(double x0, double x1, double y0, double y1, double r) {
+  if (r <= 0.0 || x0 >= r || y0 >= r || x1 <= -r || y1 <= -r) return 0.0;
+  using detail::disc_corner;
+  return disc_corner(x0, y0, r) - disc_corner(x1, y0, r) - disc_corner(x0, y1, r) +
+         disc_corner(x1, y1, r);
+}
+
+// Fraction of the unit cell [lo[0], lo[0]+1] x [lo[1], lo[1]+1] covered by the disc of radius r
+// centred at the origin. Exact up to round-off.
+inline double disc_cell_fraction(const std::array<double, 2>& lo, double r) {
+  const double near_x = std::max({lo[0], -lo[0] - 1.0, 0.0});
+  const double near_y = std::max({lo[1], -lo[1] - 1.0, 0.0});
+  if (near_x * near_x + near_y * near_y >= r * r) return 0.0;  // cell outside the disc
+  const double far_x = std::max(std::fabs(lo[0]), std::fabs(lo[0] + 1.0));
+  const double far_y = std::max(std::fabs(lo[1]), std::fabs(lo[1] + 1.0));
+  if (far_x * far_x + far_y * far_y <= r * r) return 1.0;  // cell inside the disc
+  const double area = disc_rectangle_area(lo[0], lo[0] + 1.0, lo[1], lo[1] + 1.0, r);
+  return std::clamp(area, 0.0, 1.0);
+}
+
+namespace detail {
+
+// 6-point Gauss-Legendre rule on [a, b].
+template <class F>
+double gauss6(const F& f, double a, double b) {
+  static constexpr double node[6] = {-0.9324695142031521, -0.6612093864662645,
+                                     -0.2386191860831969, 0.2386191860831969,
+                                     0.6612093864662645,  0.9324695142031521};
+  static constexpr double weight[6] = {0.1713244923791704, 0.3607615730481386,
+                                       0.4679139345726910, 0.4679139345726910,
+                                       0.3607615730481386, 0.1713244923791704};
+  const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+  double sum = 0.0;
+  for (int g = 0; g < 6; ++g) sum += weight[g] * f(mid + half * node[g]);
+  return half * sum;
+}
+
+// Adaptive bisection of gauss6 until the two halves agree with the whole to `tol`.
+template <class F>
+double adaptive_gauss(const F& f, double a, double b, double whole, double tol, int depth) {
+  const double mid = 0.5 * (a + b);
+  const double left = gauss6(f, a, mid), right = gauss6(f, mid, b);
+  if (depth == 0 || std::fabs(left + right - whole) <= tol) return left + right;
+  return adaptive_gauss(f, a, mid, left, 0.5 * tol, depth - 1) +
+         adaptive_gauss(f, mid, b, right, 0.5 * tol, depth - 1);
+}
+
+}  // namespace detail
+
+// Absolute error bound requested from the sphere quadrature, in cell volumes.
+constexpr double sphere_fraction_tolerance = 1e-10;
+
+// Fraction of the unit cube with lower corner lo covered by the sphere of radius r centred at
+// the origin: V = int A(z) dz, A(z) the exact area of the slice disc of radius sqrt(r^2 - z^2)
+// inside the cell's square. The z range is split where the slice circle touches a cell edge
+// line or passes a cell corner (where A(z) is not smooth) and each piece is integrated by
+// adaptive 6-point Gauss-Legendre to sphere_fraction_tolerance
+// (tests/imb/solid_fraction_test.cpp checks it against a fine midpoint sum).
+inline double sphere_cell_fraction(const std::array<double, 3>& lo, double r) {
+  std::array<double, 3> near{}, far{};
+  for (int d = 0; d < 3; ++d) {
+    near[d] = std::max({lo[d], -lo[d] - 1.0, 0.0});
+    far[d] = std::max(std::fabs(lo[d]), std::fabs(lo[d] + 1.0));
+  }
+  const double r2 = r * r;
+  if (near[0] * near[0] + near[1] * near[1] + near[2] * near[2] >= r2) return 0.0;
+  if (far[0] * far[0] + far[1] * far[1] + far[2] * far[2] <= r2) return 1.0;
+
+  const double z0 = std::max(lo[2], -r), z1 = std::min(lo[2] + 1.0, r);
+  const double xs[2] = {lo[0], lo[0] + 1.0}, ys[2] = {lo[1], lo[1] + 1.0};
+  std::array<double, 19> breaks{};
+  int n_breaks = 0;
+  breaks[n_breaks++] = z0;
+  breaks[n_breaks++] = z1;
+  if (z0 < 0.0 && z1 > 0.0) breaks[n_breaks++] = 0.0;
+  auto add_break = [&](double dist2) {  // slice radius s(z) = sqrt(dist2)
+    if (dist2 >= r2) return;
+    const double z = std::sqrt(r2 - dist2);
+    for (double zb : {z, -z})
+      if (zb > z0 && zb < z1) breaks[n_breaks++] = zb;
+  };
+  for (double x : xs) add_break(x * x);
+  for (double y : ys) add_break(y * y);
+  for (double x : xs)
+    for (double y : ys) add_break(x * x + y * y);
+  std::sort(breaks.begin(), breaks.begin() + n_breaks);
+
+  const auto slice_area = [&](double z) {
+    const double s = std::sqrt(std::max(r2 - z * z, 0.0));
+    return disc_rectangle_area(xs[0], xs[1], ys[0], ys[1], s);
+  };
+  double volume = 0.0;
+  for (int b = 0; b + 1 < n_breaks; ++b) {
+    const double za = breaks[b], zb = breaks[b + 1];
+    if (zb <= za) continue;
+    const double tol = sphere_fraction_tolerance * (zb - za);
+    volume += detail::adaptive_gauss(slice_area, za, zb, detail::gauss6(slice_area, za, zb),
+                                     tol, 30);
+  }
+  return std::clamp(volume, 0.0, 1.0);
+}
+
+}  // namespace lbm::imb
+
+#endif
