@@ -70,28 +70,54 @@ inline std::string read_text(const std::string& path) {
   return text.str();
 }
 
-// A 2D hexagonal packing of touching discs (diameter = spacing) as a LIGGGHTS data file (Atoms:
-// id type diameter density x y z): `rows` rows, even rows with `columns` discs from (x0, y0),
-// odd rows with columns - 1 shifted by half a spacing. Atom IDs follow the rows, so they are the
-// same on any number of ranks. Box [0, lx] x [0, ly] x [-spacing/2, spacing/2].
-inline bool write_hex_data(const std::string& path, int columns, int rows, double spacing,
-                           double x0, double y0, double lx, double ly, double density) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) return false;
-  const int natoms = (rows + 1) / 2 * columns + rows / 2 * (columns - 1);
-  std::fprintf(f, "hexagonal packing\n\n%d atoms\n1 atom types\n\n", natoms);
-  std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", lx, ly,
-               -0.5 * spacing, 0.5 * spacing);
-  int id = 0;
+struct Particle {
+  double x[3];
+  double diameter, density;
+  double v[3] = {0.0, 0.0, 0.0};
+  double omega[3] = {0.0, 0.0, 0.0};
+};
+
+// A 2D hexagonal packing of touching discs (diameter = spacing): `rows` rows from (x0, y0), even
+// rows with `columns` discs, odd rows shifted by half a spacing with columns - 1 discs, or with
+// `columns` discs when `full_rows` (a packing that is periodic over columns x rows spacings).
+inline std::vector<Particle> hex_packing(int columns, int rows, double spacing, double x0,
+                                         double y0, bool full_rows, double density) {
+  std::vector<Particle> out;
   for (int j = 0; j < rows; ++j) {
     const bool odd = j % 2 == 1;
-    for (int i = 0; i < columns - (odd ? 1 : 0); ++i) {
-      const double x = x0 + (i + (odd ? 0.5 : 0.0)) * spacing;
-      const double y = y0 + j * spacing * std::sqrt(3.0) / 2.0;
-      std::fprintf(f, "%d 1 %.17g %.17g %.17g %.17g 0\n", ++id, spacing, density, x, y);
-    }
+    for (int i = 0; i < columns - (odd && !full_rows ? 1 : 0); ++i)
+      out.push_back(
+          {{x0 + (i + (odd ? 0.5 : 0.0)) * spacing, y0 + j * spacing * std::sqrt(3.0) / 2.0, 0.0},
+           spacing,
+           density});
   }
-  return std::fclose(f) == 0 && id == natoms;
+  return out;
+}
+
+// A LIGGGHTS data file (Atoms: id type diameter density x y z; Velocities: id vx vy vz wx wy
+// wz). Atom IDs follow the vector, so they are the same on any number of ranks (those of
+// create_atoms depend on the decomposition).
+inline bool write_data(const std::string& path, const std::vector<Particle>& particles,
+                       const double lo[3], const double hi[3]) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f, "bpm test particles\n\n%zu atoms\n1 atom types\n\n", particles.size());
+  const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d)
+    std::fprintf(f, "%.17g %.17g %slo %shi\n", lo[d], hi[d], axis[d], axis[d]);
+  std::fprintf(f, "\nAtoms\n\n");
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Particle& p = particles[k];
+    std::fprintf(f, "%zu 1 %.17g %.17g %.17g %.17g %.17g\n", k + 1, p.diameter, p.density, p.x[0],
+                 p.x[1], p.x[2]);
+  }
+  std::fprintf(f, "\nVelocities\n\n");
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Particle& p = particles[k];
+    std::fprintf(f, "%zu %.17g %.17g %.17g %.17g %.17g %.17g\n", k + 1, p.v[0], p.v[1], p.v[2],
+                 p.omega[0], p.omega[1], p.omega[2]);
+  }
+  return std::fclose(f) == 0;
 }
 
 }  // namespace bpm_test

@@ -74,9 +74,10 @@ int mismatches(const std::vector<Break>& a, const std::vector<Break>& b) {
 
 std::string prepare(const std::string& name) {
   const std::string dir = bpm_test::workdir(name);
-  EXPECT_TRUE(bpm_test::write_hex_data(dir + "/hex_bar.data", 21, 15, 0.001, 0.030,
-                                       0.005 * std::sqrt(3.0), 0.08, 0.02 * std::sqrt(3.0),
-                                       2500.0));
+  const double lo[3] = {0.0, 0.0, -0.0005}, hi[3] = {0.08, 0.02 * std::sqrt(3.0), 0.0005};
+  EXPECT_TRUE(bpm_test::write_data(
+      dir + "/hex_bar.data",
+      bpm_test::hex_packing(21, 15, 0.001, 0.030, 0.005 * std::sqrt(3.0), false, 2500.0), lo, hi));
   return dir;
 }
 
