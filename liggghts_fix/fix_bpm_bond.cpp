@@ -144,11 +144,14 @@ void FixBpmBond::remove_unseen(long stamp) {
         continue;
       }
       if (list[k].history.state == PairState::bonded) {
-        if (atom->map(list[k].partner) >= 0) {
-          char msg[256];
+        // The map may keep a stale entry for a deleted atom: check the tag it points to.
+        const int m = atom->map(list[k].partner);
+        if (m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == list[k].partner) {
+          char msg[320];
           snprintf(msg, sizeof msg,
-                   "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list; "
-                   "increase the neighbor skin above the largest bond stretch",
+                   "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list: "
+                   "increase the neighbor skin above the largest bond stretch, and keep atom "
+                   "IDs (delete_atoms ... compress no)",
                    atom->tag[i], list[k].partner);
           error->one(FLERR, msg);
         }

@@ -1,0 +1,29 @@
+// fix bpm/bond's store: a bond to a deleted atom is dropped and counted, never a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "bpm_run.hpp"
+
+// The interior atom of a bonded hexagonal patch has six bonds; deleting it drops exactly those.
+TEST(BpmBondStore, DeletedAtomDropsItsBonds) {
+  const double l = 1.0e-3;
+  const auto patch = bpm_test::hex_packing(10, 10, l, 0.01, 0.01, false, 2500.0);
+  const std::string dir = bpm_test::workdir("delete");
+  const double lo[3] = {0.0, 0.0, -0.5 * l}, hi[3] = {0.03, 0.03, 0.5 * l};
+  ASSERT_TRUE(bpm_test::write_data(dir + "/hex_patch.data", patch, lo, hi));
+  const double hx = 0.01 + 4.0 * l, hy = 0.01 + 4.0 * l * std::sqrt(3.0) / 2.0;  // row 4, col 4
+  ASSERT_EQ(bpm_test::run_bplbm(dir, "delete.in",
+                                {{"hx", std::to_string(hx)}, {"hy", std::to_string(hy)}}),
+            0)
+      << "see " << dir;
+  const auto rows = bpm_test::read_table(dir + "/bonds.txt");
+  ASSERT_EQ(rows.size(), 2u);
+  // A hexagonal patch of 10 rows (5 x 10 + 5 x 9 discs): 9 * 5 + 8 * 5 bonds along the rows and
+  // 2 * 9 between each pair of adjacent rows.
+  EXPECT_EQ(rows[0][1], 9 * 5 + 8 * 5 + 9 * 2 * 9);
+  EXPECT_EQ(rows[0][2], 0.0);
+  EXPECT_EQ(rows[1][1], rows[0][1] - 6);
+  EXPECT_EQ(rows[1][2], 6.0);
+}
