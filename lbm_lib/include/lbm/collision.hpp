@@ -34,24 +34,33 @@ struct Relaxation {
 
 namespace cell {
 
-// rho = sum_q f_q, j = sum_q c_q f_q.
+// rho = sum_q f_q, j = sum_q c_q f_q, summed over pairs (q, opp q): f_q + f_opp adds to rho,
+// c_q (f_q - f_opp) to j; two partial sums per moment halve the dependency chains.
 template <class L, class V>
-inline void moments(const V* f, V& rho, V* j) {
-  rho = f[0];
-  j[0] = j[1] = j[2] = V{};
+LBM_INLINE void moments(const V* f, V& rho, V* j) {
+  V r[2] = {f[0], V{}}, jx[2] = {}, jy[2] = {}, jz[2] = {};
   static_for<1, L::Q>([&](auto q) {
-    rho += f[q];
-    add_multiple<L::c[q][0]>(j[0], f[q]);
-    add_multiple<L::c[q][1]>(j[1], f[q]);
-    add_multiple<L::c[q][2]>(j[2], f[q]);
+    constexpr int o = L::opp[q];
+    if constexpr (o > q) {
+      constexpr int k = (q / 2) % 2;
+      const V d = f[q] - f[o];
+      r[k] += f[q] + f[o];
+      add_multiple<L::c[q][0]>(jx[k], d);
+      add_multiple<L::c[q][1]>(jy[k], d);
+      add_multiple<L::c[q][2]>(jz[k], d);
+    }
   });
+  rho = r[0] + r[1];
+  j[0] = jx[0] + jx[1];
+  j[1] = jy[0] + jy[1];
+  j[2] = jz[0] + jz[1];
 }
 
 // Velocity from density and momentum with the Guo half-force shift, u = (j + s F/2) / rho
 // (Guo, Zheng & Shi 2002, eq. 19): s = +1 for pre-collision populations, s = -1 for
 // post-collision ones (the collision adds F to j).
 template <bool Forcing, class V, class T>
-inline void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
+LBM_INLINE void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
   const V inv_rho = T(1) / rho;
   for (int a = 0; a < 3; ++a) {
     if constexpr (Forcing)
@@ -64,19 +73,19 @@ inline void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
 // Second-order equilibrium f_q^eq = w_q rho (1 + c.u/cs2 + (c.u)^2/(2 cs2^2) - u.u/(2 cs2))
 // (Qian, d'Humieres & Lallemand 1992), from precomputed u.u/(2 cs2).
 template <class L, int q, class V, class T = simd::scalar_t<V>>
-inline V equilibrium(const V& rho, const V* u, const V& uu_half) {
+LBM_INLINE V equilibrium(const V& rho, const V* u, const V& uu_half) {
   constexpr double inv_cs2 = 1.0 / L::cs2;
   const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
   return T(L::w[q]) * rho * (T(1) + T(inv_cs2) * cu * (T(1) + T(0.5 * inv_cs2) * cu) - uu_half);
 }
 
 template <class L, class V, class T = simd::scalar_t<V>>
-inline V half_u_squared_over_cs2(const V* u) {
+LBM_INLINE V half_u_squared_over_cs2(const V* u) {
   return (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * T(0.5 / L::cs2);
 }
 
 template <class L, class V>
-inline void equilibrium(const V& rho, const V* u, V* feq) {
+LBM_INLINE void equilibrium(const V& rho, const V* u, V* feq) {
   const V uu_half = half_u_squared_over_cs2<L>(u);
   static_for<0, L::Q>([&](auto q) { feq[q] = equilibrium<L, q>(rho, u, uu_half); });
 }
@@ -86,7 +95,7 @@ inline void equilibrium(const V& rho, const V* u, V* feq) {
 // Doolen 1996, eq. 14), with Pi_neq = sum_q c_q c_q f_q - (rho cs2 I + rho u u), which equals
 // sum_q c_q c_q (f_q - f_q^eq) for the second-order equilibrium.
 template <class L, class V, class T>
-inline V smagorinsky_tau(const V* f, const V& rho, const V* u, T tau0, T cs) {
+LBM_INLINE V smagorinsky_tau(const V* f, const V& rho, const V* u, T tau0, T cs) {
   V pi[6] = {};  // xx yy zz xy xz yz
   static_for<1, L::Q>([&](auto q) {
     add_multiple<L::c[q][0] * L::c[q][0]>(pi[0], f[q]);
@@ -112,7 +121,7 @@ inline V smagorinsky_tau(const V* f, const V& rho, const V* u, T tau0, T cs) {
 // TRT antisymmetric rate from the symmetric one and the magic parameter,
 // Lambda = (tau+ - 1/2)(tau- - 1/2)  (Ginzburg, Verhaeghe & d'Humieres 2008, eq. 11).
 template <class V, class T>
-inline V trt_omega_minus(const V& omega_plus, T magic) {
+LBM_INLINE V trt_omega_minus(const V& omega_plus, T magic) {
   return T(1) / (magic / (T(1) / omega_plus - T(0.5)) + T(0.5));
 }
 
@@ -120,7 +129,8 @@ inline V trt_omega_minus(const V& omega_plus, T magic) {
 // S_q = w_q [ (c_q - u)/cs2 + (c_q.u) c_q/cs2^2 ] . F  (Guo, Zheng & Shi 2002, eq. 20),
 // applied as (1 - omega/2) S_q; TRT weights the two parts with omega+ and omega-.
 template <class L, int q, class V, class T>
-inline void guo_source(const V* u, const T* force, const V& uf, V& symmetric, T& antisymmetric) {
+LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, V& symmetric,
+                           T& antisymmetric) {
   constexpr double inv_cs2 = 1.0 / L::cs2;
   const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
   const T cf = T(L::c[q][0]) * force[0] + T(L::c[q][1]) * force[1] + T(L::c[q][2]) * force[2];
@@ -132,7 +142,7 @@ inline void guo_source(const V* u, const T* force, const V& uf, V& symmetric, T&
 // Guo forcing. `omega` is 1/tau, already Smagorinsky-corrected when LES is on. The equilibrium
 // is evaluated per direction (no array of Q equilibria kept live).
 template <class L, class F, class V, class T>
-inline void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxation<T>& p) {
+LBM_INLINE void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxation<T>& p) {
   const V uu_half = half_u_squared_over_cs2<L>(u);
   V uf{};
   if constexpr (F::forcing) uf = u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2];
@@ -178,7 +188,7 @@ inline void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxati
 // The full collision of one cell (or one pack of cells) in place: moments, velocity with the
 // Guo half-force shift, optional Smagorinsky time, relaxation.
 template <class L, class F, class V, class T>
-inline void collide(V* f, const Relaxation<T>& p) {
+LBM_INLINE void collide(V* f, const Relaxation<T>& p) {
   V rho, j[3], u[3];
   moments<L>(f, rho, j);
   velocity<F::forcing>(rho, j, p.force, T(1), u);

@@ -68,18 +68,24 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
 #pragma omp for schedule(static)
     for (Index r = 0; r < rows; ++r) {
       const Index row = block.index(0, static_cast<int>(r % ny), static_cast<int>(r / ny));
+      // Row start of every pull source and destination: one pointer load per access.
+      const T* in[Q];
+      T* out[Q];
+      for (int q = 0; q < Q; ++q) {
+        in[q] = src + q * cells + row - offset[q];
+        out[q] = dst + q * cells + row;
+      }
       for (Index s = spans.row_begin[r]; s < spans.row_begin[r + 1]; ++s) {
         const int x0 = spans.spans[s].x0, x1 = spans.spans[s].x1;
         for (int x = x0 / W * W; x < x1; x += W) {
-          const Index i = row + x;
           V f[Q];
-          static_for<0, Q>([&](auto q) { f[q] = simd::load<V>(src + q * cells + i - offset[q]); });
+          static_for<0, Q>([&](auto q) { f[q] = simd::load<V>(in[q] + x); });
           cell::collide<L, F>(f, p);
           if (x >= x0 && x + W <= x1) {
-            static_for<0, Q>([&](auto q) { simd::stream(dst + q * cells + i, f[q]); });
+            static_for<0, Q>([&](auto q) { simd::stream(out[q] + x, f[q]); });
           } else {
             const int k0 = std::max(x0 - x, 0), k1 = std::min(x1 - x, W);
-            static_for<0, Q>([&](auto q) { simd::store_lanes(dst + q * cells + i, f[q], k0, k1); });
+            static_for<0, Q>([&](auto q) { simd::store_lanes(out[q] + x, f[q], k0, k1); });
           }
         }
       }

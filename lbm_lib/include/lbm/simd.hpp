@@ -34,7 +34,7 @@ LBM_INLINE void static_for(F&& f) {
 
 // acc += c * v for a compile-time integer c (0, +-1 cost nothing).
 template <int C, class V>
-inline void add_multiple(V& acc, const V& v) {
+LBM_INLINE void add_multiple(V& acc, const V& v) {
   if constexpr (C == 1)
     acc += v;
   else if constexpr (C == -1)
@@ -45,7 +45,7 @@ inline void add_multiple(V& acc, const V& v) {
 
 // sum_a c_a v_a for a compile-time integer vector c.
 template <int C0, int C1, int C2, class V>
-inline V dot(const V* v) {
+LBM_INLINE V dot(const V* v) {
   V s{};
   add_multiple<C0>(s, v[0]);
   add_multiple<C1>(s, v[1]);
@@ -74,14 +74,14 @@ struct scalar<V, std::enable_if_t<!std::is_arithmetic_v<V>>> {
 template <class V>
 using scalar_t = typename scalar<V>::type;
 
-inline float sqrt(float v) {
+LBM_INLINE float sqrt(float v) {
   return std::sqrt(v);
 }
-inline double sqrt(double v) {
+LBM_INLINE double sqrt(double v) {
   return std::sqrt(v);
 }
 template <class V, class = std::enable_if_t<!std::is_arithmetic_v<V>>>
-inline V sqrt(const V& v) {
+LBM_INLINE V sqrt(const V& v) {
 #if defined(__AVX512F__)
   if constexpr (sizeof(V) == 64 && sizeof(v[0]) == 8)
     return reinterpret_cast<V>(_mm512_maskz_sqrt_pd(__mmask8(0xff), reinterpret_cast<__m512d>(v)));
@@ -95,7 +95,7 @@ inline V sqrt(const V& v) {
 }
 
 template <class V, class T>
-inline V load(const T* p) {
+LBM_INLINE V load(const T* p) {
   V v;
   std::memcpy(&v, p, sizeof(V));
   return v;
@@ -103,7 +103,7 @@ inline V load(const T* p) {
 
 // Stores a whole pack to 64-byte aligned `p`, bypassing the caches.
 template <class V, class T>
-inline void stream(T* p, const V& v) {
+LBM_INLINE void stream(T* p, const V& v) {
 #if defined(__AVX512F__)
   if constexpr (sizeof(T) == 8)
     _mm512_stream_pd(reinterpret_cast<double*>(p), reinterpret_cast<const __m512d&>(v));
@@ -124,7 +124,7 @@ inline void stream(T* p, const V& v) {
 
 // Stores lanes [k0, k1) of a pack to p[k0..k1) (p: the position of lane 0).
 template <class V, class T>
-inline void store_lanes(T* p, const V& v, int k0, int k1) {
+LBM_INLINE void store_lanes(T* p, const V& v, int k0, int k1) {
 #if defined(__AVX512F__)
   const unsigned mask = ((1u << k1) - 1u) & ~((1u << k0) - 1u);
   if constexpr (sizeof(V) == 64 && sizeof(T) == 8)
@@ -139,7 +139,7 @@ inline void store_lanes(T* p, const V& v, int k0, int k1) {
 }
 
 // Makes the non-temporal stores of this thread visible before a barrier.
-inline void store_fence() {
+LBM_INLINE void store_fence() {
 #if defined(__SSE2__)
   _mm_sfence();
 #endif
