@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "atom.h"
 #include "comm.h"
@@ -257,6 +262,10 @@ void FixLbImb::init() {
 }
 
 void FixLbImb::create_fluid() {
+#ifdef _OPENMP
+  // MPI ranks already occupy the cores: one lattice thread per rank unless OMP_NUM_THREADS says.
+  if (comm->nprocs > 1 && !std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
+#endif
   // The lattice block grid is LIGGGHTS's processor grid; lbm numbers blocks x fastest, so the
   // lattice communicator orders the ranks by their grid location.
   const int* loc = comm->myloc;

@@ -138,8 +138,11 @@ class Solver {
     solid_dirty_ = true;
     dirty_ = true;
   }
-  // Call after editing block().flags() directly (e.g. marking `excluded` cells).
+  // Call after editing block().flags() directly (solid cells: boundary lists are rebuilt).
   void update_flags() { dirty_ = true; }
+  // Call after changing only which fluid cells are `excluded` (e.g. the IMB's covered cells,
+  // every coupling step): just the row spans are rebuilt, a byte scan of the flags.
+  void update_excluded() { spans_dirty_ = true; }
 
   // Replaces the periodic ghost fill, e.g. by an MPI halo exchange.
   void set_ghost_fill(std::unique_ptr<GhostFill<L, T>> fill) {
@@ -182,7 +185,7 @@ class Solver {
 
   // --- time loop ---------------------------------------------------------------------------------
   void step() {
-    if (dirty_) prepare();
+    refresh();
     ghost_fill_->fill(block_);
     boundaries_.apply(block_, relaxation_.force);
     kernel_(block_, spans_, relaxation_);
@@ -202,7 +205,7 @@ class Solver {
   const FluidConfig& config() const { return config_; }
   const Relaxation<T>& relaxation() const { return relaxation_; }
   const RowSpans& spans() {
-    if (dirty_) prepare();
+    refresh();
     return spans_;
   }
   const Boundaries<L, T>& boundaries() {
@@ -322,6 +325,17 @@ class Solver {
       ghost_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(periodic);
     }
     dirty_ = false;
+    spans_dirty_ = false;
+  }
+
+  // Brings the lists up to date with the flags: everything after update_flags(), the spans
+  // alone after update_excluded().
+  void refresh() {
+    if (dirty_) prepare();
+    if (spans_dirty_) {
+      spans_.build(block_);
+      spans_dirty_ = false;
+    }
   }
 
   void mark_solid() {
@@ -364,6 +378,7 @@ class Solver {
   std::vector<Sweep> sweeps_;
   void (*kernel_)(BlockType&, const RowSpans&, const Relaxation<T>&) = nullptr;
   bool dirty_ = true;
+  bool spans_dirty_ = false;
   bool solid_dirty_ = false;
   long time_ = 0;
 };

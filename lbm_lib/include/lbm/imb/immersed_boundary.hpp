@@ -98,7 +98,7 @@ class ImmersedBoundary {
       std::uint8_t* flags = block.flags();
       for (Index i : previous) flags[i] = fluid;
       for (Index i : cell_index_) flags[i] = excluded;
-      solver_.update_flags();
+      solver_.update_excluded();
     }
     loads_.assign(particles_.size(), ParticleLoad{});
     for (std::size_t p = 0; p < particles_.size(); ++p) loads_[p].id = particles_[p].id;
