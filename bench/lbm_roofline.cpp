@@ -4,6 +4,8 @@
 //
 // 1. Probe (STREAM-like, bytes counted as in STREAM): copy, triad, triad with non-temporal
 //    stores, in-place update; on 1 thread and on all threads; best of several repetitions.
+//    Probe and cases run in interleaved rounds; each reports its best round. One thread is
+//    timed by its CPU time (a shared machine's time-sharing does not count), more by wall.
 // 2. LBM: full time steps of a periodic box (ghost fill + fused collide-stream), D2Q9 1024^2
 //    and D3Q19 128^3, double and float, BGK / TRT with LES and forcing on or off, on 1 thread
 //    (and the BGK cases on all threads). Roofline = best probe bandwidth at the same thread
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,11 +32,21 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+// Single-thread cases are timed by the CPU time of the calling thread, so that time-sharing on
+// a loaded machine does not count; threaded cases by the wall clock.
+struct Timer {
+  bool thread_cpu;
+  double now() const {
+    if (thread_cpu) {
+      timespec t;
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+  const char* name() const { return thread_cpu ? "thread_cpu" : "wall"; }
+};
 
 int max_threads() {
 #ifdef _OPENMP
@@ -109,21 +122,22 @@ class BandwidthProbe {
     for (long i = 0; i < n_; ++i) a_[i] = b_[i] = c_[i] = 1.0;
   }
 
-  void round(int repetitions) {
+  void round(int repetitions, const Timer& timer) {
     for (std::size_t p = 0; p < probes_.size(); ++p)
       for (int r = 0; r < repetitions; ++r) {
-        const auto t0 = Clock::now();
+        const double t0 = timer.now();
         probes_[p].kernel(a_.get(), b_.get(), c_.get(), n_);
-        best_[p] = std::max(best_[p], probes_[p].bytes_per_element * n_ / seconds_since(t0) / 1e9);
+        best_[p] = std::max(best_[p], probes_[p].bytes_per_element * n_ / (timer.now() - t0) / 1e9);
       }
   }
 
-  Bandwidth emit(int threads) const {
+  Bandwidth emit(int threads, const Timer& timer) const {
     Bandwidth result;
     for (std::size_t p = 0; p < probes_.size(); ++p) {
       bplbm::JsonLine()
           .add("case", "bandwidth_" + probes_[p].name)
           .add("threads", threads)
+          .add("clock", timer.name())
           .add("gbs", best_[p])
           .add("array_mib", int(n_ * sizeof(double) >> 20))
           .emit();
@@ -175,7 +189,7 @@ class LatticeBench {
   using Kernel = void (*)(lbm::Block<L, T>&, const lbm::RowSpans&, const lbm::Relaxation<T>&);
 
   LatticeBench(const lbm::Extent& n, const char* real, bool only_bgk)
-      : n_(n), real_(real), block_(n), fill_({true, true, true}) {
+      : n_(n), real_(real), block_(n), fill_({true, true, true}, lbm::GhostPopulations::crossing) {
     spans_.build(block_);
     for (const Variant& v : variants) {
       if (only_bgk && std::strcmp(v.name, "bgk") != 0) continue;
@@ -204,21 +218,21 @@ class LatticeBench {
   }
 
   // Times every variant once for about `seconds` each; keeps the best rate per variant.
-  void round(double seconds) {
+  void round(double seconds, const Timer& timer) {
     for (Case& k : cases_) {
       step(k);  // warm-up
       long steps = 0;
-      const auto t0 = Clock::now();
+      const double t0 = timer.now();
       do {
         step(k);
         ++steps;
-      } while (seconds_since(t0) < seconds);
+      } while (timer.now() - t0 < seconds);
       const double cells = double(n_[0]) * n_[1] * n_[2];
-      k.best_mlups = std::max(k.best_mlups, cells * steps / seconds_since(t0) / 1e6);
+      k.best_mlups = std::max(k.best_mlups, cells * steps / (timer.now() - t0) / 1e6);
     }
   }
 
-  void emit(int threads, const Bandwidth& bw) const {
+  void emit(int threads, const Bandwidth& bw, const Timer& timer) const {
     const double bytes = 2.0 * L::Q * sizeof(T);
     const double roofline = bw.best_gbs * 1e9 / bytes / 1e6;
     const double bgk = cases_.front().best_mlups;
@@ -236,6 +250,7 @@ class LatticeBench {
           .add("probe", bw.best_probe)
           .add("cost_vs_bgk", bgk / k.best_mlups - 1)
           .add("threads", threads)
+          .add("clock", timer.name())
           .add("size",
                std::to_string(n_[0]) + "x" + std::to_string(n_[1]) + "x" + std::to_string(n_[2]))
           .emit();
@@ -292,6 +307,7 @@ int main(int argc, char** argv) {
   if (all > 1) thread_counts.push_back(all);
   for (int t : thread_counts) {
     set_threads(t);
+    const Timer timer{t == 1};
     const bool only_bgk = t > 1;  // threaded runs: scaling of the plain kernel only
     BandwidthProbe probe(quick);
     LatticeBench<lbm::D2Q9, double> d2_double({1024, 1024, 1}, "double", only_bgk);
@@ -299,18 +315,18 @@ int main(int argc, char** argv) {
     LatticeBench<lbm::D3Q19, double> d3_double({128, 128, 128}, "double", only_bgk);
     LatticeBench<lbm::D3Q19, float> d3_float({128, 128, 128}, "float", only_bgk);
     for (int r = 0; r < rounds; ++r) {
-      probe.round(probe_repetitions);
-      d2_double.round(seconds);
-      d2_float.round(seconds);
-      d3_double.round(seconds);
-      d3_float.round(seconds);
+      probe.round(probe_repetitions, timer);
+      d2_double.round(seconds, timer);
+      d2_float.round(seconds, timer);
+      d3_double.round(seconds, timer);
+      d3_float.round(seconds, timer);
     }
-    probe.round(probe_repetitions);
-    const Bandwidth bw = probe.emit(t);
-    d2_double.emit(t, bw);
-    d2_float.emit(t, bw);
-    d3_double.emit(t, bw);
-    d3_float.emit(t, bw);
+    probe.round(probe_repetitions, timer);
+    const Bandwidth bw = probe.emit(t, timer);
+    d2_double.emit(t, bw, timer);
+    d2_float.emit(t, bw, timer);
+    d3_double.emit(t, bw, timer);
+    d3_float.emit(t, bw, timer);
   }
   return 0;
 }

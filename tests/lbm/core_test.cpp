@@ -342,4 +342,40 @@ TEST(Threads, ThreadedStepsMatchSerialBitwise) {
 #endif
 }
 
+// The default ghost fill copies only the populations that cross into the block; the state after
+// some steps equals that of a fill copying all Q (obstacle across the periodic boundary,
+// moving wall, all three axes wrapping their edges and corners).
+TEST(Halo, CrossingPopulationsSuffice) {
+  lbm::FluidConfig c;
+  c.tau = 0.7;
+  c.force = {1e-5, 2e-6, -3e-6};
+  auto make = [&]() {
+    auto s = std::make_unique<lbm::Solver<lbm::D3Q19>>(lbm::Extent{12, 10, 9}, c);
+    s->set_face(Face::zlo, lbm::BoundaryType::wall);
+    s->set_face(Face::zhi, lbm::BoundaryType::wall, {0.02, 0.01, 0});
+    s->set_solid([](long x, long y, long) { return (x + 1) % 12 < 3 && y < 4; });
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> d(-0.02, 0.02);
+    s->initialize([&](long, long, long, double& rho, std::array<double, 3>& u) {
+      rho = 1 + d(gen);
+      u = {d(gen), d(gen), d(gen)};
+    });
+    return s;
+  };
+  auto crossing = make();
+  auto all = make();
+  all->set_ghost_fill(std::make_unique<lbm::PeriodicGhostFill<lbm::D3Q19, double>>(
+      std::array<bool, 3>{true, true, false}, lbm::GhostPopulations::all));
+  crossing->run(30);
+  all->run(30);
+  for (int z = 0; z < 9; ++z)
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 12; ++x)
+        for (int q = 0; q < 19; ++q) {
+          const lbm::Index i = all->block().index(x, y, z);
+          ASSERT_EQ(crossing->block().src(q)[i], all->block().src(q)[i])
+              << x << " " << y << " " << z;
+        }
+}
+
 }  // namespace

@@ -19,26 +19,40 @@ class GhostFill {
   virtual void fill(Block<L, T>& block) = 0;
 };
 
+// Which populations a ghost fill must provide.
+enum class GhostPopulations {
+  crossing,  // only those the pull reads from a ghost: c_a = +1 in the low layer, -1 in the high
+  all,       // all Q: needed where boundary extrapolation reads a ghost cell's full state
+};
+
 // Copies opposite interior layers into the ghost layers of each periodic axis, x then y then z,
-// each copy spanning the ghosts of the previous axes so that edges and corners wrap too.
+// each copy spanning the ghosts of the other axes so that edges and corners wrap too.
 template <class L, class T>
 class PeriodicGhostFill : public GhostFill<L, T> {
  public:
-  explicit PeriodicGhostFill(std::array<bool, 3> periodic) : periodic_(periodic) {}
+  PeriodicGhostFill(std::array<bool, 3> periodic, GhostPopulations populations)
+      : periodic_(periodic), populations_(populations) {}
 
   void fill(Block<L, T>& block) override {
-    for (int a = 0; a < L::D; ++a)
-      if (periodic_[a]) copy_axis(block, a);
+    const int sign = populations_ == GhostPopulations::crossing ? 1 : 0;
+    for (int a = 0; a < L::D; ++a) {
+      if (!periodic_[a]) continue;
+      const int n = block.extent()[a];
+      copy_layer(block, a, n - 1, -1, sign);
+      copy_layer(block, a, 0, n, -sign);
+    }
   }
 
-  // Copies layer `from` of axis `a` into layer `to` (all populations, full extent of the other
-  // axes including ghosts). Public so that a decomposition can reuse it for local wraps.
-  static void copy_layer(Block<L, T>& block, int a, int from, int to) {
+  // Copies layer `from` of axis `a` into layer `to` over the full extent of the other axes
+  // (ghosts included): the populations with c[q][a] == sign, or all of them for sign = 0.
+  // Public so that a decomposition can reuse it for the axes it does not split.
+  static void copy_layer(Block<L, T>& block, int a, int from, int to, int sign) {
     const auto& n = block.extent();
     const auto& g = block.ghost();
     const int inner = a == 0 ? 1 : 0, outer = a == 2 ? 1 : 2;  // the other axes, low first
     const Index delta = (to - from) * block.stride(a);
     for (int q = 0; q < L::Q; ++q) {
+      if (sign != 0 && L::c[q][a] != sign) continue;
       T* f = block.src(q);
       for (int j = -g[outer]; j < n[outer] + g[outer]; ++j)
         for (int i = -g[inner]; i < n[inner] + g[inner]; ++i) {
@@ -53,13 +67,8 @@ class PeriodicGhostFill : public GhostFill<L, T> {
   }
 
  private:
-  static void copy_axis(Block<L, T>& block, int a) {
-    const int n = block.extent()[a];
-    copy_layer(block, a, n - 1, -1);
-    copy_layer(block, a, 0, n);
-  }
-
   std::array<bool, 3> periodic_;
+  GhostPopulations populations_;
 };
 
 }  // namespace lbm

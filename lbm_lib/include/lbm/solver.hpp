@@ -322,7 +322,7 @@ class Solver {
     if (!custom_ghost_fill_) {
       std::array<bool, 3> periodic;
       for (int a = 0; a < 3; ++a) periodic[a] = faces_[2 * a].type == BoundaryType::periodic;
-      ghost_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(periodic);
+      ghost_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(periodic, ghost_populations());
     }
     dirty_ = false;
     spans_dirty_ = false;
@@ -336,6 +336,15 @@ class Solver {
       spans_.build(block_);
       spans_dirty_ = false;
     }
+  }
+
+  // Extrapolated faces (velocity, pressure, outflow) read the full state of ghost cells next to
+  // them; otherwise a ghost fill only needs the populations that cross into the block.
+  GhostPopulations ghost_populations() const {
+    for (const FaceSpec& f : faces_)
+      if (f.type != BoundaryType::periodic && f.type != BoundaryType::wall)
+        return GhostPopulations::all;
+    return GhostPopulations::crossing;
   }
 
   void mark_solid() {
