@@ -83,10 +83,12 @@ class HaloExchange : public GhostFill<L, T> {
               }
           });
         }
-        face.send.resize(face.outgoing.size() * face.send_cells.size() +
-                         face.outgoing_rest.size() * face.send_full.size());
-        face.receive.resize(face.incoming.size() * face.receive_cells.size() +
-                            face.incoming_rest.size() * face.receive_full.size());
+        if (face.neighbor != comm.rank()) {
+          face.send.resize(face.outgoing.size() * face.send_cells.size() +
+                           face.outgoing_rest.size() * face.send_full.size());
+          face.receive.resize(face.incoming.size() * face.receive_cells.size() +
+                              face.incoming_rest.size() * face.receive_full.size());
+        }
         faces_.push_back(std::move(face));
       }
   }
@@ -96,9 +98,8 @@ class HaloExchange : public GhostFill<L, T> {
     for (int a = 0; a < L::D; ++a) {
       std::vector<Transfer> sends, receives;
       for (auto& face : faces_) {
-        if (face.axis != a) continue;
+        if (face.axis != a || face.neighbor == comm_.rank()) continue;
         pack(block, face);
-        if (face.neighbor == comm_.rank()) continue;
         sends.push_back(
             {face.neighbor, tag(a, face.side), face.send.data(), face.send.size() * sizeof(T)});
         receives.push_back({face.neighbor, tag(a, -face.side), face.receive.data(),
@@ -107,9 +108,10 @@ class HaloExchange : public GhostFill<L, T> {
       if (!sends.empty()) comm_.exchange(sends, receives);
       for (auto& face : faces_) {
         if (face.axis != a) continue;
-        // A periodic wrap onto this block: what the opposite face sent.
-        if (face.neighbor == comm_.rank()) face.receive = opposite(face).send;
-        unpack(block, face);
+        if (face.neighbor == comm_.rank())
+          wrap(block, face, opposite(face));
+        else
+          unpack(block, face);
       }
     }
     seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -171,6 +173,20 @@ class HaloExchange : public GhostFill<L, T> {
       T* f = block.src(q);
       for (Index cell : face.receive_full) f[cell] = face.receive[n++];
     }
+  }
+
+  // A periodic wrap onto this block: copies what the opposite face would send straight into
+  // this face's ghost layer (same populations, same cell order).
+  static void wrap(Block<L, T>& block, const Face& face, const Face& from) {
+    auto copy = [&](const std::vector<int>& populations, const std::vector<Index>& to,
+                    const std::vector<Index>& source) {
+      for (int q : populations) {
+        T* f = block.src(q);
+        for (std::size_t c = 0; c < to.size(); ++c) f[to[c]] = f[source[c]];
+      }
+    };
+    copy(face.incoming, face.receive_cells, from.send_cells);
+    copy(face.incoming_rest, face.receive_full, from.send_full);
   }
 
   // Calls visit(p) for every cell p of layer `layer` of axis `a`, inner axis fastest (the
