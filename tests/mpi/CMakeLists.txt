@@ -18,6 +18,7 @@ if(BPLBM_WITH_MPI)
 
   bplbm_add_mpi_test(mpi_bitwise_test bitwise_test.cpp RANKS 2 4)
   bplbm_add_mpi_test(mpi_checkpoint_rank_change_test checkpoint_rank_change_test.cpp RANKS 4)
+  bplbm_add_mpi_test(mpi_imb_corner_force_test imb_corner_force_test.cpp RANKS 2 4)
 endif()
 
 # Benchmark, not a test: mpirun -np 2 -x OMP_NUM_THREADS=1 tests/mpi/mpi_scaling_benchmark
