@@ -114,12 +114,6 @@ bool FixBpmBond::bonding_due() const {
   return false;
 }
 
-FixBpmBond::Record* FixBpmBond::find(int i, int partner) {
-  for (Record& r : records_[i])
-    if (r.partner == partner) return &r;
-  return nullptr;
-}
-
 void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double x[3]) {
   if (mode == PairState::broken_tension)
     broken_tension_ += 1.0;
@@ -134,8 +128,11 @@ void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double
                            {x[0], x[1], x[2]}});
 }
 
-void FixBpmBond::remove_unseen(long stamp) {
+void FixBpmBond::remove_unseen(long stamp, long stamped) {
   const int nlocal = atom->nlocal;
+  long held = 0;
+  for (int i = 0; i < nlocal; ++i) held += static_cast<long>(records_[i].size());
+  if (held == stamped) return;  // every record was seen
   for (int i = 0; i < nlocal; ++i) {
     auto& list = records_[i];
     for (std::size_t k = 0; k < list.size();) {
@@ -159,6 +156,8 @@ void FixBpmBond::remove_unseen(long stamp) {
       }
       list[k] = list.back();
       list.pop_back();
+      partners_[i][k] = partners_[i].back();
+      partners_[i].pop_back();
     }
   }
 }
@@ -183,14 +182,17 @@ void FixBpmBond::global_counts(double counts[4]) {
 
 void FixBpmBond::grow_arrays(int nmax) {
   records_.resize(nmax);
+  partners_.resize(nmax);
 }
 
 void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
   records_[j] = records_[i];
+  partners_[j] = partners_[i];
 }
 
 void FixBpmBond::set_arrays(int i) {
   records_[i].clear();
+  partners_[i].clear();
 }
 
 void FixBpmBond::pack_record(const Record& r, double* buf) const {
@@ -233,9 +235,14 @@ int FixBpmBond::pack_exchange(int i, double* buf) {
 int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
   const int n = static_cast<int>(buf[0]);
   auto& list = records_[nlocal];
+  auto& ids = partners_[nlocal];
   list.clear();
+  ids.clear();
   int m = 1;
-  for (int k = 0; k < n; ++k, m += kValuesPerRecord) list.push_back(unpack_record(&buf[m]));
+  for (int k = 0; k < n; ++k, m += kValuesPerRecord) {
+    list.push_back(unpack_record(&buf[m]));
+    ids.push_back(list.back().partner);
+  }
   return m;
 }
 
@@ -283,8 +290,9 @@ int FixBpmBond::maxsize_restart() {
 }
 
 double FixBpmBond::memory_usage() {
-  double bytes = records_.capacity() * sizeof(std::vector<Record>);
+  double bytes = records_.capacity() * (sizeof(std::vector<Record>) + sizeof(std::vector<int>));
   for (const auto& list : records_) bytes += list.capacity() * sizeof(Record);
+  for (const auto& ids : partners_) bytes += ids.capacity() * sizeof(int);
   return bytes;
 }
 

@@ -65,13 +65,24 @@ class FixBpmBond : public Fix {
   long next_stamp() { return ++stamp_; }
   // Pairs whose gap is below this fraction of their mean radius are bonded.
   double bond_tolerance() const { return tolerance_; }
-  std::vector<Record>& records(int i) { return records_[i]; }
-  Record* find(int i, int partner);
+  // The record of atom i's pair with atom ID `partner`, or nullptr.
+  Record* find(int i, int partner) {
+    const std::vector<int>& ids = partners_[i];
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      if (ids[k] == partner) return &records_[i][k];
+    return nullptr;
+  }
+  // A new record for atom i's pair with atom ID `partner`.
+  Record& add(int i, int partner) {
+    partners_[i].push_back(partner);
+    return records_[i].emplace_back(Record{partner, {}, -1});
+  }
   // Called by the pair, once per bond, on the rank owning the lower-ID atom.
   void record_break(int tag_a, int tag_b, bplbm::bpm::PairState mode, const double x[3]);
-  // Removes the records not seen in evaluation `stamp` (pairs out of the neighbor list);
-  // intact bonds whose partner is gone are counted as dropped.
-  void remove_unseen(long stamp);
+  // Removes the records not seen in evaluation `stamp` (pairs out of the neighbor list), given
+  // the number of records the evaluation stamped; intact bonds whose partner is gone are counted
+  // as dropped.
+  void remove_unseen(long stamp, long stamped);
 
   // Global counts (collective): intact bonds, broken in tension, broken in shear, dropped.
   void global_counts(double counts[4]);
@@ -88,6 +99,7 @@ class FixBpmBond : public Fix {
   void write_vtk();
 
   std::vector<std::vector<Record> > records_;
+  std::vector<std::vector<int> > partners_;  // partners_[i][k] == records_[i][k].partner
   Creation creation_ = Creation::setup;
   bigint creation_step_ = 0;
   double tolerance_ = 1.0e-6;

@@ -309,6 +309,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
   const int bond_group = store_->groupbit;
   const double tolerance = store_->bond_tolerance();
   const long stamp = store_->next_stamp();
+  long stamped = 0;
 
   const int inum = list->inum;
   const int* ilist = list->ilist;
@@ -369,14 +370,15 @@ void PairBpmContact::compute(int eflag, int vflag) {
       // Keep the history while the pair is bonded or touching. Otherwise the updated history
       // (contact ended, or bond just broken) is left unstamped and remove_unseen() drops it.
       const bool keep = h.state == bpm::PairState::bonded || overlap > 0.0;
-      if (own_a && keep && !rec_a)
-        rec_a = &store_->records(a).emplace_back(FixBpmBond::Record{tag[b], {}, -1});
-      if (own_b && keep && !rec_b)
-        rec_b = &store_->records(b).emplace_back(FixBpmBond::Record{tag[a], {}, -1});
+      if (own_a && keep && !rec_a) rec_a = &store_->add(a, tag[b]);
+      if (own_b && keep && !rec_b) rec_b = &store_->add(b, tag[a]);
       for (FixBpmBond::Record* rec : {rec_a, rec_b})
         if (rec) {
           rec->history = h;
-          if (keep) rec->stamp = stamp;
+          if (keep) {
+            rec->stamp = stamp;
+            ++stamped;
+          }
         }
 
       const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
@@ -399,6 +401,6 @@ void PairBpmContact::compute(int eflag, int vflag) {
                      del[2]);
     }
   }
-  store_->remove_unseen(stamp);
+  store_->remove_unseen(stamp, stamped);
   if (bonding) store_->bonds_made();
 }
