@@ -19,3 +19,18 @@ set_tests_properties(bpm_mpi_restart_test PROPERTIES PROCESSORS 2)
 bpm_add_run_test(bpm_elastic_test elastic_test.cpp validation)
 bpm_add_run_test(bpm_bond_store_test bond_store_test.cpp unit)
 bpm_add_run_test(bpm_brazilian_test brazilian_test.cpp validation)
+
+# The examples of examples/bpm run and write their ParaView output.
+set(BPM_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/bpm)
+add_test(NAME bpm_example_brazilian
+         COMMAND sh -c "rm -rf brazilian && mkdir brazilian && cd brazilian && \
+                        '$<TARGET_FILE:bplbm>' -in '${BPM_EXAMPLES}/in.brazilian' > log.txt && \
+                        test -s post/cracks.vtp && test -s post/disc_3000.vtp"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME bpm_example_bonded_sample
+         COMMAND sh -c "rm -rf bonded_sample && mkdir bonded_sample && cd bonded_sample && \
+                        '$<TARGET_FILE:bplbm>' -in '${BPM_EXAMPLES}/in.bonded_sample' \
+                        -var nbond 3000 -var nsteps 4000 > log.txt && test -s post/sample_4000.vtp"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bpm_example_brazilian bpm_example_bonded_sample PROPERTIES
+                     LABELS example TIMEOUT 300)
