@@ -24,8 +24,9 @@ using lbm::mpi::Communicator;
 using lbm::mpi::Decomposition;
 
 struct Timing {
-  double seconds = 1e300;  // best wall time of the timed steps
-  double halo_fraction = 0;
+  double seconds = 1e300;            // best wall time of the timed steps
+  double halo_fraction = 0;          // time in the halo fill / step time, in the time loop
+  double aligned_halo_fraction = 0;  // the same for fills started together (no imbalance)
   int messages = 0;
   double halo_mib = 0;
 };
@@ -52,6 +53,16 @@ Timing time_run(const Communicator& comm, const std::array<int, 3>& n, long step
   Timing t;
   t.seconds = MPI_Wtime() - start;
   t.halo_fraction = comm.max((fluid.halo().seconds() - halo_before) / t.seconds);
+  // The exchange alone, ranks aligned by a barrier before each fill: transfer + pack/unpack
+  // without the wait for a slower rank.
+  double aligned = 0;
+  for (int i = 0; i < 10; ++i) {
+    comm.barrier();
+    const double before = fluid.halo().seconds();
+    fluid.halo().fill(fluid.solver().block());
+    aligned += fluid.halo().seconds() - before;
+  }
+  t.aligned_halo_fraction = comm.max(aligned / 10 / (t.seconds / steps));
   t.messages = fluid.halo().messages_per_fill();
   t.halo_mib = fluid.halo().bytes_per_fill() / 1048576.0;
   return t;
@@ -86,6 +97,7 @@ void scaling_case(const std::array<int, 3>& n, long steps, int repeats) {
       .add("bandwidth_gbs_2ranks", mlups2 * bytes_per_update / 1e3)
       .add("halo_fraction_1rank", one.halo_fraction)
       .add("halo_fraction_2ranks", two.halo_fraction)
+      .add("halo_fraction_aligned_2ranks", two.aligned_halo_fraction)
       .add("halo_messages_per_step", two.messages)
       .add("halo_mib_per_step", two.halo_mib)
       .add("size", std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]))

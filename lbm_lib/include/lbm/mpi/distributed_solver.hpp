@@ -40,6 +40,7 @@ class DistributedSolver {
   Solver<L, T>& solver() { return *solver_; }
   const Solver<L, T>& solver() const { return *solver_; }
   const HaloExchange<L, T>& halo() const { return *halo_; }
+  HaloExchange<L, T>& halo() { return *halo_; }
   const Communicator& communicator() const { return comm_; }
   const Decomposition& decomposition() const { return decomposition_; }
 
