@@ -70,24 +70,37 @@ LBM_INLINE void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
   }
 }
 
-// Second-order equilibrium f_q^eq = w_q rho (1 + c.u/cs2 + (c.u)^2/(2 cs2^2) - u.u/(2 cs2))
-// (Qian, d'Humieres & Lallemand 1992), from precomputed u.u/(2 cs2).
-template <class L, int q, class V, class T = simd::scalar_t<V>>
-LBM_INLINE V equilibrium(const V& rho, const V* u, const V& uu_half) {
-  constexpr double inv_cs2 = 1.0 / L::cs2;
-  const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
-  return T(L::w[q]) * rho * (T(1) + T(inv_cs2) * cu * (T(1) + T(0.5 * inv_cs2) * cu) - uu_half);
+// Second-order equilibrium (Qian, d'Humieres & Lallemand 1992),
+//   f_q^eq = w_q rho (1 + c.u/cs2 + (c.u)^2/(2 cs2^2) - u.u/(2 cs2)),
+// as its parts even and odd in c_q: even = w rho (1 - u.u/(2 cs2) + (c.u)^2/(2 cs2^2)),
+// odd = w rho c.u/cs2, so f_q^eq = even + odd and f_opp(q)^eq = even - odd.
+// `base` = 1 - u.u/(2 cs2), shared by all directions (equilibrium_base).
+template <class L, class V, class T = simd::scalar_t<V>>
+LBM_INLINE V equilibrium_base(const V* u) {
+  return T(1) - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * T(0.5 / L::cs2);
 }
 
-template <class L, class V, class T = simd::scalar_t<V>>
-LBM_INLINE V half_u_squared_over_cs2(const V* u) {
-  return (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * T(0.5 / L::cs2);
+template <class L, int q, class V, class T = simd::scalar_t<V>>
+LBM_INLINE void equilibrium_parts(const V& rho, const V* u, const V& base, V& even, V& odd) {
+  constexpr double inv_cs2 = 1.0 / L::cs2;
+  const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
+  const V w_rho = T(L::w[q]) * rho;
+  even = w_rho * (base + T(0.5 * inv_cs2 * inv_cs2) * cu * cu);
+  odd = w_rho * (T(inv_cs2) * cu);
 }
 
 template <class L, class V>
 LBM_INLINE void equilibrium(const V& rho, const V* u, V* feq) {
-  const V uu_half = half_u_squared_over_cs2<L>(u);
-  static_for<0, L::Q>([&](auto q) { feq[q] = equilibrium<L, q>(rho, u, uu_half); });
+  const V base = equilibrium_base<L>(u);
+  static_for<0, L::Q>([&](auto q) {
+    constexpr int o = L::opp[q];
+    if constexpr (o >= q) {
+      V even, odd;
+      equilibrium_parts<L, q>(rho, u, base, even, odd);
+      feq[q] = even + odd;
+      if constexpr (o != q) feq[o] = even - odd;
+    }
+  });
 }
 
 // Smagorinsky effective relaxation time from the non-equilibrium momentum flux,
@@ -139,50 +152,50 @@ LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, V& symmetric
 }
 
 // Relaxes pre-collision populations f (in place) toward f^eq(rho, u): BGK or TRT with optional
-// Guo forcing. `omega` is 1/tau, already Smagorinsky-corrected when LES is on. The equilibrium
-// is evaluated per direction (no array of Q equilibria kept live).
+// Guo forcing. `omega` is 1/tau, already Smagorinsky-corrected when LES is on. Works on the
+// pairs (q, opp q) with the even / odd equilibrium parts; no array of Q equilibria is kept.
+// TRT (Ginzburg et al. 2008) relaxes the even part with omega, the odd part with omega-.
 template <class L, class F, class V, class T>
 LBM_INLINE void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxation<T>& p) {
-  const V uu_half = half_u_squared_over_cs2<L>(u);
-  V uf{};
+  const V base = equilibrium_base<L>(u);
+  V uf{}, omega_minus = omega;
   if constexpr (F::forcing) uf = u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2];
-  if constexpr (F::model == CollisionModel::bgk) {
-    const V source_scale = T(1) - T(0.5) * omega;
-    static_for<0, L::Q>([&](auto q) {
-      f[q] += omega * (equilibrium<L, q>(rho, u, uu_half) - f[q]);
+  if constexpr (F::model == CollisionModel::trt) omega_minus = trt_omega_minus(omega, p.magic);
+  static_for<0, L::Q>([&](auto q) {
+    constexpr int o = L::opp[q];
+    if constexpr (o >= q) {  // each pair (q, opp q) once; q = 0 is its own opposite
+      V eq_even, eq_odd;
+      equilibrium_parts<L, q>(rho, u, base, eq_even, eq_odd);
+      V s_even{}, s_odd{};
       if constexpr (F::forcing) {
-        V sym;
         T anti;
-        guo_source<L, q>(u, p.force, uf, sym, anti);
-        f[q] += source_scale * (sym + anti);
+        guo_source<L, q>(u, p.force, uf, s_even, anti);
+        s_even *= T(1) - T(0.5) * omega;
+        s_odd = (T(1) - T(0.5) * omega_minus) * anti;
       }
-    });
-  } else {
-    const V omega_minus = trt_omega_minus(omega, p.magic);
-    static_for<0, L::Q>([&](auto q) {
-      constexpr int o = L::opp[q];
-      if constexpr (o >= q) {  // each pair (q, opp q) once; q = 0 is its own opposite
-        const V eq_q = equilibrium<L, q>(rho, u, uu_half),
-                eq_o = equilibrium<L, o>(rho, u, uu_half);
-        const V f_plus = T(0.5) * (f[q] + f[o]), f_minus = T(0.5) * (f[q] - f[o]);
-        V d_plus = omega * (T(0.5) * (eq_q + eq_o) - f_plus);
-        V d_minus = omega_minus * (T(0.5) * (eq_q - eq_o) - f_minus);
+      if constexpr (F::model == CollisionModel::bgk) {  // f_q += omega (f_q^eq - f_q) + S_q
+        f[q] += omega * (eq_even + eq_odd - f[q]);
+        if constexpr (F::forcing) f[q] += s_even + s_odd;
+        if constexpr (o != q) {
+          f[o] += omega * (eq_even - eq_odd - f[o]);
+          if constexpr (F::forcing) f[o] += s_even - s_odd;
+        }
+      } else {
+        V d_even = omega * (eq_even - T(0.5) * (f[q] + f[o]));
+        V d_odd = omega_minus * (eq_odd - T(0.5) * (f[q] - f[o]));
         if constexpr (F::forcing) {
-          V sym;
-          T anti;
-          guo_source<L, q>(u, p.force, uf, sym, anti);
-          d_plus += (T(1) - T(0.5) * omega) * sym;
-          d_minus += (T(1) - T(0.5) * omega_minus) * anti;
+          d_even += s_even;
+          d_odd += s_odd;
         }
         if constexpr (o == q) {
-          f[q] += d_plus;
+          f[q] += d_even;
         } else {
-          f[q] += d_plus + d_minus;
-          f[o] += d_plus - d_minus;
+          f[q] += d_even + d_odd;
+          f[o] += d_even - d_odd;
         }
       }
-    });
-  }
+    }
+  });
 }
 
 // The full collision of one cell (or one pack of cells) in place: moments, velocity with the
