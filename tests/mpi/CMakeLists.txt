@@ -1,6 +1,8 @@
 # lbm_lib MPI blocks: bitwise identity across rank counts and restarts on other rank counts.
 # Each executable compares its own run with 1-rank runs made inside it, so it is registered
 # under mpirun with the rank counts that exercise the cuts (see test_cuts.hpp).
+bplbm_add_gtest(mpi_decomposition_test SOURCES decomposition_test.cpp LABELS unit LIBS lbm)
+
 if(BPLBM_WITH_MPI)
   function(bplbm_add_mpi_test name source)
     cmake_parse_arguments(T "" "" "RANKS" ${ARGN})
