@@ -31,9 +31,9 @@ struct Domain {
 
 // One particle's part of one covered cell.
 struct CellShare {
-  int particle;                // index into the particle list given to build()
-  double fraction;             // eps_n, after capping the cell total at 1
-  std::array<double, 3> arm;   // x_cell - x_p (x_p of the periodic image that covers the cell)
+  int particle;               // index into the particle list given to build()
+  double fraction;            // eps_n, after capping the cell total at 1
+  std::array<double, 3> arm;  // x_cell - x_p (x_p of the periodic image that covers the cell)
 };
 
 // A covered cell: its coordinates, total solid fraction eps = sum_n eps_n (<= 1) and its shares
@@ -127,8 +127,8 @@ class Coverage {
         const double c = particle.centre[d] + (s - 1) * static_cast<double>(domain.size[d]);
         // Cells i with (i - 1/2, i + 1/2) meeting (c - r, c + r).
         const int first = std::max(0, static_cast<int>(std::floor(c - particle.radius + 0.5)));
-        const int last = std::min(domain.size[d] - 1,
-                                  static_cast<int>(std::ceil(c + particle.radius - 0.5)));
+        const int last =
+            std::min(domain.size[d] - 1, static_cast<int>(std::ceil(c + particle.radius - 0.5)));
         if (first > last) continue;
         present[d][s] = true;
         lo[d][s] = first;
@@ -156,8 +156,8 @@ class Coverage {
           else
             eps = sphere_cell_fraction({arm[0] - 0.5, arm[1] - 0.5, arm[2] - 0.5}, radius);
           if (eps <= 0.0) continue;
-          const std::int64_t key =
-              i + static_cast<std::int64_t>(domain.size[0]) * (j + std::int64_t{domain.size[1]} * k);
+          const std::int64_t key = i + static_cast<std::int64_t>(domain.size[0]) *
+                                           (j + std::int64_t{domain.size[1]} * k);
           raw_.push_back({key, {i, j, k}, {p, eps, arm}});
         }
   }

@@ -134,7 +134,8 @@ class ImmersedBoundary {
       cell::moments<L>(f, rho, j);
       cell::velocity<F::forcing>(rho, j, p.force, T(1), u);
       T omega = T(1) / p.tau;
-      if constexpr (F::les) omega = T(1) / cell::smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
+      if constexpr (F::les)
+        omega = T(1) / cell::smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
       cell::relax<L, F>(out, rho, u, omega, p);  // out = f + Omega^fluid
       cell::equilibrium<L>(rho, u, feq);
 
@@ -179,8 +180,8 @@ class ImmersedBoundary {
   void (ImmersedBoundary::*sweep_)() = nullptr;
   std::vector<Particle> particles_;
   Coverage<L::D> coverage_;
-  std::vector<int> active_;         // indices into coverage_.cells() updated by this block
-  std::vector<Index> cell_index_;   // their block indices
+  std::vector<int> active_;        // indices into coverage_.cells() updated by this block
+  std::vector<Index> cell_index_;  // their block indices
   std::vector<ParticleLoad> loads_;
 };
 

@@ -9,11 +9,11 @@
 namespace lbm::imb {
 
 struct Particle {
-  long id = 0;                                  // the caller's identifier, echoed in the results
-  std::array<double, 3> centre{};               // position of the centre, cell centres at integers
-  double radius = 0.0;                          // > 0
-  std::array<double, 3> velocity{};             // translational velocity v_p
-  std::array<double, 3> angular_velocity{};     // omega_p
+  long id = 0;                               // the caller's identifier, echoed in the results
+  std::array<double, 3> centre{};            // position of the centre, cell centres at integers
+  double radius = 0.0;                       // > 0
+  std::array<double, 3> velocity{};          // translational velocity v_p
+  std::array<double, 3> angular_velocity{};  // omega_p
 };
 
 // Hydrodynamic load on one particle, exerted BY the fluid ON the particle, lattice units:

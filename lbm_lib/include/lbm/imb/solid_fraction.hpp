@@ -14,10 +14,20 @@ namespace detail {
 
 constexpr double pi = 3.14159265358979323846;
 
-// G(x) = int_0^x sqrt(r^2 - t^2) dt for |x| <= r (clamped outside).
+// sqrt(r^2 - x^2), never NaN from round-off (or FMA contraction) at |x| = r.
+inline double half_chord(double x, double r) {
+  return std::sqrt(std::max(r * r - x * x, 0.0));
+}
+
+// G(x) = int_0^x sqrt(r^2 - t^2) dt = (x h + r^2 atan2(x, h)) / 2 with h = sqrt(r^2 - x^2).
+// Written with atan2 rather than asin(x / r) it is insensitive to first order to an error in h,
+// which near |x| = r is the square root of the round-off in r^2 - x^2.
+inline double half_chord_integral(double x, double h, double r) {
+  return 0.5 * (x * h + r * r * std::atan2(x, h));
+}
 inline double half_chord_integral(double x, double r) {
   x = std::clamp(x, -r, r);
-  return 0.5 * (x * std::sqrt(r * r - x * x) + r * r * std::asin(x / r));
+  return half_chord_integral(x, half_chord(x, r), r);
 }
 
 // Area of the disc |p| < r above the line y = b.
@@ -26,11 +36,12 @@ inline double disc_above(double b, double r) {
 }
 
 // Area of the disc |p| < r in the quadrant {x >= a, y >= b} with a, b >= 0:
-// int_a^{xm} (sqrt(r^2 - x^2) - b) dx, xm = sqrt(r^2 - b^2).
+// int_a^{xm} (sqrt(r^2 - x^2) - b) dx = G(xm) - G(a) - b (xm - a), xm = sqrt(r^2 - b^2), where
+// the chord at xm is b exactly.
 inline double disc_corner_positive(double a, double b, double r) {
   if (a * a + b * b >= r * r) return 0.0;
-  const double xm = std::sqrt(r * r - b * b);
-  return half_chord_integral(xm, r) - half_chord_integral(a, r) - b * (xm - a);
+  const double xm = half_chord(b, r);
+  return half_chord_integral(xm, b, r) - half_chord_integral(a, r) - b * (xm - a);
 }
 
 // Area of the disc |p| < r in the quadrant {x >= a, y >= b}, any signs: a negative bound is
@@ -70,26 +81,26 @@ namespace detail {
 // 6-point Gauss-Legendre rule on [a, b].
 template <class F>
 double gauss6(const F& f, double a, double b) {
-  static constexpr double node[6] = {-0.9324695142031521, -0.6612093864662645,
-                                     -0.2386191860831969, 0.2386191860831969,
-                                     0.6612093864662645,  0.9324695142031521};
-  static constexpr double weight[6] = {0.1713244923791704, 0.3607615730481386,
-                                       0.4679139345726910, 0.4679139345726910,
-                                       0.3607615730481386, 0.1713244923791704};
+  static constexpr double node[6] = {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
+                                     0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
+  static constexpr double weight[6] = {0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
+                                       0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
   const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
   double sum = 0.0;
   for (int g = 0; g < 6; ++g) sum += weight[g] * f(mid + half * node[g]);
   return half * sum;
 }
 
-// Adaptive bisection of gauss6 until the two halves agree with the whole to `tol`.
+// Adaptive bisection of gauss6 until the two halves agree with the whole to `tol` per unit
+// length (a tolerance that scales with the piece, so round-off in f cannot force endless
+// refinement), at most `depth` levels.
 template <class F>
 double adaptive_gauss(const F& f, double a, double b, double whole, double tol, int depth) {
   const double mid = 0.5 * (a + b);
   const double left = gauss6(f, a, mid), right = gauss6(f, mid, b);
-  if (depth == 0 || std::fabs(left + right - whole) <= tol) return left + right;
-  return adaptive_gauss(f, a, mid, left, 0.5 * tol, depth - 1) +
-         adaptive_gauss(f, mid, b, right, 0.5 * tol, depth - 1);
+  if (depth == 0 || std::fabs(left + right - whole) <= tol * (b - a)) return left + right;
+  return adaptive_gauss(f, a, mid, left, tol, depth - 1) +
+         adaptive_gauss(f, mid, b, right, tol, depth - 1);
 }
 
 }  // namespace detail
@@ -133,16 +144,15 @@ inline double sphere_cell_fraction(const std::array<double, 3>& lo, double r) {
   std::sort(breaks.begin(), breaks.begin() + n_breaks);
 
   const auto slice_area = [&](double z) {
-    const double s = std::sqrt(std::max(r2 - z * z, 0.0));
+    const double s = detail::half_chord(z, r);
     return disc_rectangle_area(xs[0], xs[1], ys[0], ys[1], s);
   };
   double volume = 0.0;
   for (int b = 0; b + 1 < n_breaks; ++b) {
     const double za = breaks[b], zb = breaks[b + 1];
     if (zb <= za) continue;
-    const double tol = sphere_fraction_tolerance * (zb - za);
     volume += detail::adaptive_gauss(slice_area, za, zb, detail::gauss6(slice_area, za, zb),
-                                     tol, 30);
+                                     sphere_fraction_tolerance, 12);
   }
   return std::clamp(volume, 0.0, 1.0);
 }

@@ -1,0 +1,4 @@
+# Immersed moving boundary (lbm_lib/include/lbm/imb): geometry unit tests and validation cases.
+bplbm_add_gtest(imb_solid_fraction SOURCES solid_fraction_test.cpp LABELS validation LIBS lbm)
+bplbm_add_gtest(imb_periodic SOURCES imb_periodic_test.cpp LABELS validation LIBS lbm TIMEOUT 300)
+set_property(TEST imb_periodic APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
