@@ -21,7 +21,8 @@ struct Run {
 };
 
 // A uniform stream past fixed and spinning particles placed across the test cut planes
-// (test_cuts.hpp: x cut at 17 on 2 ranks, block corner x = 33 / y = 11 on 4 ranks).
+// (test_cuts.hpp: 2D x cut at 17 on 2 ranks, block corner x = 33 / y = 11 on 4 ranks; 3D z cut
+// at 7 on 2 ranks, edge z = 13 / y = 5 on 4 ranks).
 template <class L>
 Run run(const Communicator& comm, const std::array<int, 3>& size,
         const std::vector<lbm::imb::Particle>& particles, long steps, const std::string& file) {
@@ -67,9 +68,9 @@ void expect_serial_loads(const std::array<int, 3>& size,
               .add("ranks", world.size())
               .add("normalised_by", "serial drag |F_x|")));
     }
-    const int t = L::D == 2 ? 2 : 0;
-    EXPECT_NEAR(parallel.loads[p].torque[t], serial.loads[p].torque[t],
-                1e-12 * std::fabs(g[0]) * particles[p].radius);
+    for (int d = L::D == 2 ? 2 : 0; d < 3; ++d)  // 2D: only the z torque
+      EXPECT_NEAR(parallel.loads[p].torque[d], serial.loads[p].torque[d],
+                  1e-12 * std::fabs(g[0]) * particles[p].radius);
   }
 }
 
@@ -85,6 +86,11 @@ lbm::imb::Particle particle(long id, std::array<double, 3> centre, double radius
 TEST(MpiImbCornerForce, Discs2D) {
   expect_serial_loads<lbm::D2Q9>({48, 40, 1}, {particle(7, {33.3, 10.7, 0}, 5.2, 0.002),
                                                particle(9, {17.4, 28.2, 0}, 4.6, 0)});
+}
+
+TEST(MpiImbCornerForce, Spheres3D) {
+  expect_serial_loads<lbm::D3Q19>({20, 16, 18}, {particle(3, {9.6, 5.3, 12.8}, 3.7, 0.001),
+                                                 particle(5, {14.2, 11.5, 7.3}, 3.1, 0)});
 }
 
 }  // namespace
