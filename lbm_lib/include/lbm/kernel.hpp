@@ -51,7 +51,8 @@ struct RowSpans {
 // Works on packs of one cache line of cells aligned to x = 0; whole lines inside a span are
 // written with non-temporal stores, the ragged ends of a span lane by lane.
 template <class L, class F, class T>
-void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<T>& p) {
+void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<T>& relaxation) {
+  const Relaxation<T> p = relaxation;  // a local copy: no store can alias it, 1/tau is hoisted
   constexpr int Q = L::Q;
   using V = typename simd::Pack<T>::type;
   constexpr int W = simd::Pack<T>::lanes;
