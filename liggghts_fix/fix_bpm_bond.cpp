@@ -131,41 +131,40 @@ void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double
 void FixBpmBond::remove_unseen(long stamp, long stamped) {
   const int nlocal = atom->nlocal;
   long held = 0;
-  for (int i = 0; i < nlocal; ++i) held += static_cast<long>(records_[i].size());
+  for (int i = 0; i < nlocal; ++i) held += counts_[i];
   if (held == stamped) return;  // every record was seen
   for (int i = 0; i < nlocal; ++i) {
-    auto& list = records_[i];
-    for (std::size_t k = 0; k < list.size();) {
-      if (list[k].stamp == stamp) {
+    for (int k = 0; k < counts_[i];) {
+      const Record& r = record(i, k);
+      if (r.stamp == stamp) {
         ++k;
         continue;
       }
-      if (list[k].history.state == PairState::bonded) {
+      if (r.history.state == PairState::bonded) {
         // The map may keep a stale entry for a deleted atom: check the tag it points to.
-        const int m = atom->map(list[k].partner);
-        if (m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == list[k].partner) {
+        const int id = partner(i, k);
+        const int m = atom->map(id);
+        if (m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == id) {
           char msg[320];
           snprintf(msg, sizeof msg,
                    "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list: "
                    "increase the neighbor skin above the largest bond stretch, and keep atom "
                    "IDs (delete_atoms ... compress no)",
-                   atom->tag[i], list[k].partner);
+                   atom->tag[i], id);
           error->one(FLERR, msg);
         }
         dropped_ += 1.0;  // the partner was deleted: only this atom's copy of the bond is left
       }
-      list[k] = list.back();
-      list.pop_back();
-      partners_[i][k] = partners_[i].back();
-      partners_[i].pop_back();
+      remove(i, k);
     }
   }
 }
 
 int FixBpmBond::intact_bonds(int i) const {
   int n = 0;
-  for (const Record& r : records_[i])
-    if (r.history.state == PairState::bonded) ++n;
+  const std::size_t first = static_cast<std::size_t>(i) * capacity_;
+  for (int k = 0; k < counts_[i]; ++k)
+    if (records_[first + k].history.state == PairState::bonded) ++n;
   return n;
 }
 
@@ -173,31 +172,63 @@ void FixBpmBond::global_counts(double counts[4]) {
   double local[4] = {0.0, broken_tension_, broken_shear_, dropped_};
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
-    for (const Record& r : records_[i])
-      if (r.history.state == PairState::bonded && tag[i] < r.partner) local[0] += 1.0;
+    for (int k = 0; k < counts_[i]; ++k)
+      if (record(i, k).history.state == PairState::bonded && tag[i] < partner(i, k))
+        local[0] += 1.0;
   MPI_Allreduce(local, counts, 4, MPI_DOUBLE, MPI_SUM, world);
 }
 
 // ---------------------------------------------------------------- per-atom storage callbacks
 
+void FixBpmBond::add(int i, int id) {
+  if (counts_[i] == capacity_) set_capacity(2 * capacity_);
+  const int k = counts_[i]++;
+  partner(i, k) = id;
+  record(i, k) = Record{};
+}
+
+void FixBpmBond::remove(int i, int k) {
+  const int last = --counts_[i];
+  partner(i, k) = partner(i, last);
+  record(i, k) = record(i, last);
+}
+
+// Re-lays the slots out for a new number of records per atom.
+void FixBpmBond::set_capacity(int capacity) {
+  std::vector<int> partners(static_cast<std::size_t>(nmax_) * capacity);
+  std::vector<Record> records(static_cast<std::size_t>(nmax_) * capacity);
+  for (int i = 0; i < nmax_; ++i)
+    for (int k = 0; k < counts_[i]; ++k) {
+      partners[static_cast<std::size_t>(i) * capacity + k] = partner(i, k);
+      records[static_cast<std::size_t>(i) * capacity + k] = record(i, k);
+    }
+  capacity_ = capacity;
+  partners_.swap(partners);
+  records_.swap(records);
+}
+
 void FixBpmBond::grow_arrays(int nmax) {
-  records_.resize(nmax);
-  partners_.resize(nmax);
+  nmax_ = nmax;
+  counts_.resize(nmax, 0);
+  partners_.resize(static_cast<std::size_t>(nmax) * capacity_);
+  records_.resize(static_cast<std::size_t>(nmax) * capacity_);
 }
 
 void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
-  records_[j] = records_[i];
-  partners_[j] = partners_[i];
+  counts_[j] = counts_[i];
+  for (int k = 0; k < counts_[i]; ++k) {
+    partner(j, k) = partner(i, k);
+    record(j, k) = record(i, k);
+  }
 }
 
 void FixBpmBond::set_arrays(int i) {
-  records_[i].clear();
-  partners_[i].clear();
+  counts_[i] = 0;
 }
 
-void FixBpmBond::pack_record(const Record& r, double* buf) const {
+void FixBpmBond::pack_record(int id, const Record& r, double* buf) const {
   const auto& h = r.history;
-  buf[0] = r.partner;
+  buf[0] = id;
   buf[1] = static_cast<int>(h.state);
   buf[2] = h.overlap0;
   buf[3] = h.shear[0];
@@ -207,10 +238,8 @@ void FixBpmBond::pack_record(const Record& r, double* buf) const {
   buf[7] = h.strength_s;
 }
 
-FixBpmBond::Record FixBpmBond::unpack_record(const double* buf) const {
-  Record r;
+int FixBpmBond::unpack_record(const double* buf, Record& r) const {
   auto& h = r.history;
-  r.partner = static_cast<int>(buf[0]);
   h.state = static_cast<PairState>(static_cast<int>(buf[1]));
   h.overlap0 = buf[2];
   h.shear[0] = buf[3];
@@ -218,40 +247,34 @@ FixBpmBond::Record FixBpmBond::unpack_record(const double* buf) const {
   h.shear[2] = buf[5];
   h.strength_n = buf[6];
   h.strength_s = buf[7];
-  return r;
+  r.stamp = -1;
+  return static_cast<int>(buf[0]);
 }
 
 int FixBpmBond::pack_exchange(int i, double* buf) {
-  const auto& list = records_[i];
-  buf[0] = static_cast<double>(list.size());
+  buf[0] = counts_[i];
   int m = 1;
-  for (const Record& r : list) {
-    pack_record(r, &buf[m]);
-    m += kValuesPerRecord;
-  }
+  for (int k = 0; k < counts_[i]; ++k, m += kValuesPerRecord)
+    pack_record(partner(i, k), record(i, k), &buf[m]);
   return m;
 }
 
 int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
   const int n = static_cast<int>(buf[0]);
-  auto& list = records_[nlocal];
-  auto& ids = partners_[nlocal];
-  list.clear();
-  ids.clear();
+  if (n > capacity_) set_capacity(std::max(n, 2 * capacity_));
+  counts_[nlocal] = n;
   int m = 1;
-  for (int k = 0; k < n; ++k, m += kValuesPerRecord) {
-    list.push_back(unpack_record(&buf[m]));
-    ids.push_back(list.back().partner);
-  }
+  for (int k = 0; k < n; ++k, m += kValuesPerRecord)
+    partner(nlocal, k) = unpack_record(&buf[m], record(nlocal, k));
   return m;
 }
 
 // Exchange buffers are sized per atom from comm->maxexchange_fix: keep it above the longest
 // record list, which grows with the data (no fixed number of bonds per atom).
 void FixBpmBond::update_exchange_size() {
-  std::size_t longest = 0;
-  for (int i = 0; i < atom->nlocal; ++i) longest = std::max(longest, records_[i].size());
-  const int needed = 1 + kValuesPerRecord * static_cast<int>(longest);
+  int longest = 0;
+  for (int i = 0; i < atom->nlocal; ++i) longest = std::max(longest, counts_[i]);
+  const int needed = 1 + kValuesPerRecord * longest;
   comm->maxexchange_fix = std::max(comm->maxexchange_fix, needed);
 }
 
@@ -278,7 +301,7 @@ void FixBpmBond::unpack_restart(int nlocal, int nth) {
 }
 
 int FixBpmBond::size_restart(int i) {
-  return 2 + kValuesPerRecord * static_cast<int>(records_[i].size());
+  return 2 + kValuesPerRecord * counts_[i];
 }
 
 int FixBpmBond::maxsize_restart() {
@@ -290,10 +313,8 @@ int FixBpmBond::maxsize_restart() {
 }
 
 double FixBpmBond::memory_usage() {
-  double bytes = records_.capacity() * (sizeof(std::vector<Record>) + sizeof(std::vector<int>));
-  for (const auto& list : records_) bytes += list.capacity() * sizeof(Record);
-  for (const auto& ids : partners_) bytes += ids.capacity() * sizeof(int);
-  return bytes;
+  return counts_.capacity() * sizeof(int) + partners_.capacity() * sizeof(int) +
+         records_.capacity() * sizeof(Record);
 }
 
 // ---------------------------------------------------------------- global state, restart

@@ -21,7 +21,6 @@ namespace LAMMPS_NS {
 class FixBpmBond : public Fix {
  public:
   struct Record {
-    int partner = 0;  // atom ID of the other atom
     bplbm::bpm::PairHistory history;
     long stamp = -1;  // last pair evaluation that saw this pair
   };
@@ -67,16 +66,15 @@ class FixBpmBond : public Fix {
   double bond_tolerance() const { return tolerance_; }
   // The record of atom i's pair with atom ID `partner`, or nullptr.
   Record* find(int i, int partner) {
-    const std::vector<int>& ids = partners_[i];
-    for (std::size_t k = 0; k < ids.size(); ++k)
-      if (ids[k] == partner) return &records_[i][k];
+    const std::size_t first = static_cast<std::size_t>(i) * capacity_;
+    const int* ids = &partners_[first];
+    for (int k = 0; k < counts_[i]; ++k)
+      if (ids[k] == partner) return &records_[first + k];
     return nullptr;
   }
-  // A new record for atom i's pair with atom ID `partner`.
-  Record& add(int i, int partner) {
-    partners_[i].push_back(partner);
-    return records_[i].emplace_back(Record{partner, {}, -1});
-  }
+  // Adds an empty record for atom i's pair with atom ID `partner`. May move all records: find
+  // them again afterwards.
+  void add(int i, int partner);
   // Called by the pair, once per bond, on the rank owning the lower-ID atom.
   void record_break(int tag_a, int tag_b, bplbm::bpm::PairState mode, const double x[3]);
   // Removes the records not seen in evaluation `stamp` (pairs out of the neighbor list), given
@@ -92,19 +90,30 @@ class FixBpmBond : public Fix {
   enum class Creation { setup, step, none };
   static constexpr int kValuesPerRecord = 8;
 
-  void pack_record(const Record& r, double* buf) const;
-  Record unpack_record(const double* buf) const;
+  void pack_record(int partner, const Record& r, double* buf) const;
+  int unpack_record(const double* buf, Record& r) const;
   void update_exchange_size();
   void gather_broken();
   void write_vtk();
 
-  std::vector<std::vector<Record> > records_;
-  std::vector<std::vector<int> > partners_;  // partners_[i][k] == records_[i][k].partner
+  void set_capacity(int capacity);
+  Record& record(int i, int k) { return records_[static_cast<std::size_t>(i) * capacity_ + k]; }
+  int& partner(int i, int k) { return partners_[static_cast<std::size_t>(i) * capacity_ + k]; }
+  void remove(int i, int k);
+
+  // Atom i's records are slots [i * capacity_, i * capacity_ + counts_[i]) of records_ and
+  // partners_ (partner atom IDs, apart for a fast find); capacity_ doubles when an atom needs
+  // more, so there is no fixed number of bonds per atom.
+  int capacity_ = 4;  // small, so that every test also exercises the growth
+  int nmax_ = 0;
+  std::vector<int> counts_;
+  std::vector<int> partners_;
+  std::vector<Record> records_;
   Creation creation_ = Creation::setup;
   bigint creation_step_ = 0;
   double tolerance_ = 1.0e-6;
-  int bonds_made_ = 0;
-  long stamp_ = 0;  // 1 once bonds were made (saved in restart files)
+  int bonds_made_ = 0;  // 1 once bonds were made (saved in restart files)
+  long stamp_ = 0;
   double broken_tension_ = 0.0, broken_shear_ = 0.0, dropped_ = 0.0;  // this rank's counts
 
   int vtk_every_ = 0;

@@ -370,8 +370,12 @@ void PairBpmContact::compute(int eflag, int vflag) {
       // Keep the history while the pair is bonded or touching. Otherwise the updated history
       // (contact ended, or bond just broken) is left unstamped and remove_unseen() drops it.
       const bool keep = h.state == bpm::PairState::bonded || overlap > 0.0;
-      if (own_a && keep && !rec_a) rec_a = &store_->add(a, tag[b]);
-      if (own_b && keep && !rec_b) rec_b = &store_->add(b, tag[a]);
+      if (keep && ((own_a && !rec_a) || (own_b && !rec_b))) {
+        if (own_a && !rec_a) store_->add(a, tag[b]);
+        if (own_b && !rec_b) store_->add(b, tag[a]);
+        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;  // add() may move the records
+        rec_b = own_b ? store_->find(b, tag[a]) : nullptr;
+      }
       for (FixBpmBond::Record* rec : {rec_a, rec_b})
         if (rec) {
           rec->history = h;
