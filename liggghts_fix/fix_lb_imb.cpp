@@ -47,6 +47,9 @@ enum VectorIndex {
   kForceY,
   kForceZ,
   kLbSteps,
+  kVelocityX,  // superficial (box-averaged) fluid velocity: momentum / (rho V_box)
+  kVelocityY,
+  kVelocityZ,
   kFixedEntries
 };
 
@@ -634,6 +637,12 @@ double FixLbImb::compute_vector(int n) {
       return hydro_total_[n - kForceX];
     case kLbSteps:
       return double(lb_steps_);
+    case kVelocityX:
+    case kVelocityY:
+    case kVelocityZ: {
+      const double cells = double(cells_[0]) * cells_[1] * cells_[2];
+      return fluid_->momentum()[n - kVelocityX] / cells * units_->velocity_factor();
+    }
     default:
       break;
   }

@@ -148,3 +148,39 @@ TEST(FixLbImb, DraftingKissingTumbling) {
 }
 
 }  // namespace
+
+namespace {
+
+// radius_scale f < 1 opens the pore throats of a touching square array of discs: the Darcy
+// permeability k = nu U / g must rise as f falls (f = 1 leaves only the leak through the
+// partially covered contact cells).
+TEST(FixLbImb, PermeabilityRisesAsRadiusScaleFalls) {
+  bplbm::Stopwatch clock;
+  const std::vector<std::string> scales = {"1.0", "0.9", "0.8"};
+  std::vector<double> k;
+  for (const auto& f : scales) {
+    const auto run = bplbm_test::run_bplbm(
+        "permeability_" + f, examples + "/radius_scale_permeability/in.permeability", {{"f", f}});
+    ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+    const auto v = bplbm_test::numbers_after(run.text, "radius_scale_permeability f");
+    ASSERT_EQ(v.size(), 2u) << bplbm_test::tail(run.text);  // f and k
+    k.push_back(v[1]);
+  }
+  bool rising = true;
+  for (std::size_t i = 1; i < k.size(); ++i) rising = rising && k[i] > k[i - 1] && k[i] > 0;
+  EXPECT_TRUE(bplbm::report_absolute(
+      "radius_scale_permeability", "k_rises_as_f_falls", rising ? 1.0 : 0.0, 1.0, 0.0,
+      clock.seconds(),
+      bplbm::JsonLine()
+          .add("k_f1.0", k[0])
+          .add("k_f0.9", k[1])
+          .add("k_f0.8", k[2])
+          .add("source", "Darcy k = nu U / g; monotonic in the open pore fraction")
+          .add("resolution", "10 cells per radius, 2 x 2 discs, periodic 40 x 40")
+          .add("command",
+               "bplbm -in examples/validation/radius_scale_permeability/"
+               "in.permeability -var f F")))
+      << "k(1.0) " << k[0] << ", k(0.9) " << k[1] << ", k(0.8) " << k[2];
+}
+
+}  // namespace
