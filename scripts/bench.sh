@@ -13,7 +13,11 @@ b="$root/build"
 
 # Each benchmark prints its JSON lines itself (through tests/common/json_line.hpp, which also
 # appends them to $BPLBM_JSONL) or, for scripts, on stdout lines starting with {"case".
-benchmarks=()
+benchmarks=(
+  "$b/bench/lbm_roofline"                       # bandwidth probe + LBM kernels vs roofline
+  "mpirun --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1 $b/tests/mpi/mpi_scaling_benchmark"
+  "$root/bench/bpm_vs_hertz.sh --bplbm $b/bplbm"  # pair bpm/contact vs gran hertz/history
+)
 status=0
 for cmd in "${benchmarks[@]}"; do
   echo "bench: $cmd ${quick[*]}"

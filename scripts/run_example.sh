@@ -4,7 +4,7 @@
 # out/<name>/. Prints where the ParaView-readable output went.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-default_example=granular_settling
+default_example=validation/dkt
 name=${1:-$default_example}
 [ $# -gt 0 ] && shift
 
@@ -12,7 +12,7 @@ dir="$root/examples/$name"
 scripts=("$dir"/in.*)
 if [ ! -d "$dir" ] || [ ! -f "${scripts[0]}" ]; then
   echo "run_example: no example '$name'. Available:" >&2
-  for d in "$root"/examples/*/; do [ -n "$(ls "$d"in.* 2>/dev/null)" ] && echo "  $(basename "$d")" >&2; done
+  (cd "$root/examples" && ls -d */in.* */*/in.* 2>/dev/null | xargs -n1 dirname | sort -u | sed 's/^/  /') >&2
   exit 1
 fi
 "$root/scripts/build.sh"
@@ -29,6 +29,8 @@ else
 fi
 echo
 echo "run_example: finished. ParaView-readable output in $out:"
-find "$out" -name '*.pvd' -o -name '*.pvtp' -o -name '*.vtp' -o -name '*.pvti' -o -name '*.vti' |
-  sed "s|^$out/||" | sort | sed -n '1,5p;$p' | uniq | sed 's/^/  /'
-echo "  (open the .pvd / the *.vtp series in ParaView)"
+pvd=$(find "$out" -name '*.pvd' | sed "s|^$out/||" | sort)
+[ -n "$pvd" ] && echo "$pvd" | sed 's/^/  fluid time series (open in ParaView): /'
+find "$out" -name '*.vtp' | sed "s|^$out/||; s|_[0-9]*\.vtp$|_*.vtp|" | sort | uniq -c |
+  awk '{ printf "  particle series (open the group in ParaView): %s (%d files)\n", $2, $1 }'
+true
