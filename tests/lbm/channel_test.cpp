@@ -204,4 +204,67 @@ TEST(PoiseuilleVelocityInlet, DevelopedProfileMatchesInflow) {
                                      1e-10, clock.seconds(), extra));
 }
 
+// The same channel on other faces: flowing -y (inlet on yhi, outlet on ylo, walls on x) in
+// D2Q9, and +z in D3Q19 (walls on y, periodic x); the mid-channel flow rate equals the inflow.
+template <class L>
+void rotated_channel_flow(int axis, bool reversed, double& flow, double& exact) {
+  const int length = 32, height = 12, u_sign = reversed ? -1 : 1;
+  const int wall_axis = axis == 1 ? 0 : 1;
+  lbm::Extent n{4, 4, 1};
+  n[axis] = length;
+  n[wall_axis] = height;
+  const double u_max = 0.02;
+  auto parabola = [&](double h) {
+    const double hw = h + 0.5;
+    return 4 * u_max * hw * (height - hw) / (height * height);
+  };
+  lbm::FluidConfig c;
+  c.tau = 0.8;
+  c.collision = CollisionModel::trt;
+  lbm::Solver<L> s(n, c);
+  const Face in = Face(2 * axis + (reversed ? 1 : 0)), out = Face(2 * axis + (reversed ? 0 : 1));
+  s.set_face(in, lbm::FaceSpec::inflow([&](double x, double y, double) {
+               std::array<double, 3> u{0, 0, 0};
+               u[axis] = u_sign * parabola(wall_axis == 0 ? x : y);
+               return u;
+             }));
+  s.set_face(out, BoundaryType::pressure, {}, 1.0);
+  s.set_face(Face(2 * wall_axis), BoundaryType::wall);
+  s.set_face(Face(2 * wall_axis + 1), BoundaryType::wall);
+  int probe[3] = {n[0] / 2, n[1] / 2, n[2] / 2};
+  double last = 0;
+  for (int chunk = 0; chunk < 200; ++chunk) {
+    s.run(500);
+    const double now = s.velocity(probe[0], probe[1], probe[2])[axis];
+    if (std::fabs(now - last) <= 1e-9 * std::fabs(now)) break;
+    last = now;
+  }
+  flow = exact = 0;
+  for (int h = 0; h < height; ++h) {
+    int cell[3] = {probe[0], probe[1], probe[2]};
+    cell[wall_axis] = h;
+    flow += s.velocity(cell[0], cell[1], cell[2])[axis];
+    exact += u_sign * parabola(h);
+  }
+}
+
+TEST(PoiseuilleVelocityInlet, OtherFacesAndDirections) {
+  bplbm::Stopwatch clock;
+  double flow, exact;
+  rotated_channel_flow<lbm::D2Q9>(1, true, flow, exact);
+  EXPECT_TRUE(bplbm::report_relative("channel_velocity_inlet", "flow_rate_D2Q9_minus_y", flow,
+                                     exact, 0.01, clock.seconds(),
+                                     bplbm::JsonLine()
+                                         .add("source", "analytic plane Poiseuille profile")
+                                         .add("lattice", "D2Q9 TRT, inlet yhi, outlet ylo")
+                                         .add("resolution", 12)));
+  rotated_channel_flow<lbm::D3Q19>(2, false, flow, exact);
+  EXPECT_TRUE(bplbm::report_relative("channel_velocity_inlet", "flow_rate_D3Q19_plus_z", flow,
+                                     exact, 0.01, clock.seconds(),
+                                     bplbm::JsonLine()
+                                         .add("source", "analytic plane Poiseuille profile")
+                                         .add("lattice", "D3Q19 TRT, inlet zlo, outlet zhi")
+                                         .add("resolution", 12)));
+}
+
 }  // namespace
