@@ -332,7 +332,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
 
       FixBpmBond::Record* rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
       FixBpmBond::Record* rec_b = own_b ? store_->find(b, tag[a]) : nullptr;
-      const FixBpmBond::Record* known = rec_a ? rec_a : rec_b;
+      FixBpmBond::Record* known = rec_a ? rec_a : rec_b;
       const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
                             overlap > -tolerance * 0.5 * radsum &&
                             !(known && known->history.state == bpm::PairState::bonded);
@@ -351,14 +351,17 @@ void PairBpmContact::compute(int eflag, int vflag) {
                           (vrel[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])) * dt};
 
       const BondCoeff& coeff = coeff_[type[a]][type[b]];
-      bpm::PairHistory h;
+      // Evaluate in place in the record found (or in a fresh history), then copy it to the
+      // pair's other record if this rank owns both atoms.
+      bpm::PairHistory fresh;
+      bpm::PairHistory* h = &fresh;
       if (bond_now) {
-        h = make_bond(coeff, tag[a], tag[b], overlap);
+        fresh = make_bond(coeff, tag[a], tag[b], overlap);
         dshear[0] = dshear[1] = dshear[2] = 0.0;  // a bond made now carries no load
       } else if (known) {
-        h = known->history;
+        h = &known->history;
       }
-      const bpm::PairForce pf = bpm::evaluate(contact_, coeff.bond, h, n, overlap, dshear);
+      const bpm::PairForce pf = bpm::evaluate(contact_, coeff.bond, *h, n, overlap, dshear);
 
       if (pf.broke != bpm::PairState::contact && own_a) {
         const double lever = radius[b] - 0.5 * overlap;
@@ -369,16 +372,20 @@ void PairBpmContact::compute(int eflag, int vflag) {
 
       // Keep the history while the pair is bonded or touching. Otherwise the updated history
       // (contact ended, or bond just broken) is left unstamped and remove_unseen() drops it.
-      const bool keep = h.state == bpm::PairState::bonded || overlap > 0.0;
+      const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
       if (keep && ((own_a && !rec_a) || (own_b && !rec_b))) {
+        if (h != &fresh) {  // add() may move the records
+          fresh = *h;
+          h = &fresh;
+        }
         if (own_a && !rec_a) store_->add(a, tag[b]);
         if (own_b && !rec_b) store_->add(b, tag[a]);
-        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;  // add() may move the records
+        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
         rec_b = own_b ? store_->find(b, tag[a]) : nullptr;
       }
       for (FixBpmBond::Record* rec : {rec_a, rec_b})
         if (rec) {
-          rec->history = h;
+          if (&rec->history != h) rec->history = *h;
           if (keep) {
             rec->stamp = stamp;
             ++stamped;
