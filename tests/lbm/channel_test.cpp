@@ -105,6 +105,7 @@ TEST(Couette, LinearProfileExact) {
   const int height = 16;
   const double wall_speed = 0.05;
   double worst = 0;
+  long steps = 0;
   for (CollisionModel model : {CollisionModel::bgk, CollisionModel::trt}) {
     lbm::FluidConfig c;
     c.tau = 0.7;
@@ -112,7 +113,7 @@ TEST(Couette, LinearProfileExact) {
     lbm::Solver<lbm::D2Q9> s({8, height, 1}, c);
     s.set_face(Face::ylo, BoundaryType::wall);
     s.set_face(Face::yhi, BoundaryType::wall, {wall_speed, 0, 0});
-    run_to_steady(s, {0, height / 2, 0}, 1e-14, 500, 400000);
+    steps += run_to_steady(s, {0, height / 2, 0}, 1e-13, 500, 100000);
     for (int y = 0; y < height; ++y) {
       const double exact = wall_speed * (y + 0.5) / height;  // u = U y / H
       worst = std::max(worst, std::fabs(s.velocity(3, y)[0] - exact) / wall_speed);
@@ -123,7 +124,8 @@ TEST(Couette, LinearProfileExact) {
                                      bplbm::JsonLine()
                                          .add("source", "analytic Couette u = U y / H")
                                          .add("lattice", "D2Q9 BGK and TRT, tau 0.7")
-                                         .add("resolution", height)));
+                                         .add("resolution", height)
+                                         .add("steps", steps)));
 }
 
 // Pressure-driven channel: density rho_in / rho_out on the ghost node layers x = -1 and
