@@ -402,6 +402,20 @@ void FixLbImb::check_run_state() {
                   all_min, s_.radius_scale, r_min_cells);
     error->all(FLERR, msg);
   }
+  // A grain must fit in every subdomain it touches (its ghost copies come from the neighbours).
+  for (int a = 0; a < domain->dimension; ++a) {
+    if (comm->procgrid[a] == 1) continue;
+    double width = domain->subhi[a] - domain->sublo[a], narrowest;
+    MPI_Allreduce(&width, &narrowest, 1, MPI_DOUBLE, MPI_MIN, world);
+    if (2.0 * all_max * s_.radius_scale > narrowest) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: largest grain diameter %g (x radius_scale %g) exceeds the "
+                    "narrowest subdomain %g along %c: use fewer processors along %c",
+                    2.0 * all_max, s_.radius_scale, narrowest, "xyz"[a], "xyz"[a]);
+      error->all(FLERR, msg);
+    }
+  }
   // Ghost atoms must reach every cell a grain covers on this rank.
   const double needed = all_max * s_.radius_scale + 2.0 * s_.dx;
   if (comm->cutghostuser < needed) comm->cutghostuser = needed;

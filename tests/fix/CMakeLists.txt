@@ -39,3 +39,13 @@ foreach(entry ${bad_cases})
                          PROCESSORS ${np})
   endforeach()
 endforeach()
+
+# Only meaningful with a split: a grain wider than a subdomain.
+add_test(NAME fix_lb_imb_error_grain_larger_than_subdomain_np2
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_error.sh --np 2
+                 --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad/grain_larger_than_subdomain.in
+                 "exceeds the narrowest subdomain 0.002 along x"
+                 -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set_tests_properties(fix_lb_imb_error_grain_larger_than_subdomain_np2 PROPERTIES LABELS unit
+                     TIMEOUT 150 PROCESSORS 2)
