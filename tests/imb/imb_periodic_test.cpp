@@ -60,4 +60,115 @@ TEST(ImbForceBalance, ParticleForcesEqualMinusFluidMomentumChange) {
           .add("collisions", "BGK, TRT, BGK+Smagorinsky; B1 and B2")));
 }
 
+// Dimensionless Stokes drag F / (mu U) per unit length of the square array of cylinders at
+// solid fraction c, unit cell of `cells` lattice cells, U the superficial velocity. The flow is
+// driven by a body force density g on the fluid in place of a mean pressure gradient G = g; the
+// drag of the pressure-driven problem is the IMB force plus the part of the mean gradient that
+// acts on the particle's volume, F = F_imb + g A_solid (then F = g L^2 at steady state).
+double square_array_drag(double c, int cells, double tau, Weighting weighting,
+                         double drag_estimate) {
+  FluidConfig cfg;
+  cfg.tau = tau;
+  const double mu = cfg.viscosity();
+  const double u_target = 2e-4;  // Re = U D / nu << 1
+  cfg.force = {u_target * drag_estimate * mu / (double(cells) * cells), 0, 0};
+  lbm::Solver<lbm::D2Q9> fluid({cells, cells, 1}, cfg);
+  ImmersedBoundary<lbm::D2Q9> imb(fluid, weighting);
+  const double radius = cells * std::sqrt(c / pi);
+  imb.set_particles({particle(1, {0.5 * cells - 0.5, 0.5 * cells - 0.5, 0}, radius)});
+  imb_test::run_to_steady(
+      fluid, [&] { return fluid.momentum()[0]; }, 500, 2e-6, 200000);
+  const double u_superficial = fluid.momentum()[0] / (double(cells) * cells);
+  double solid_area = 0.0;
+  for (const auto& cell : imb.coverage().cells()) solid_area += cell.fraction;
+  return (imb.loads()[0].force[0] + cfg.force[0] * solid_area) / (mu * u_superficial);
+}
+
+struct ArrayCase {
+  const char* key;
+  double c, reference;
+  int cells;
+};
+
+TEST(ImbSanganiAcrivos, SquareArrayDragWithinThreePercent) {
+  // Sangani & Acrivos (1982), table 1 (via ../shared/REFERENCES.md); >= 20 cells per diameter.
+  const ArrayCase cases[] = {{"sangani_acrivos_c0.05", 0.05, 15.56, 80},
+                             {"sangani_acrivos_c0.1", 0.10, 24.83, 58},
+                             {"sangani_acrivos_c0.2", 0.20, 51.53, 42},
+                             {"sangani_acrivos_c0.4", 0.40, 217.89, 40}};
+  for (const ArrayCase& k : cases) {
+    bplbm::Stopwatch clock;
+    const double tau = 1.0;
+    const double drag =
+        square_array_drag(k.c, k.cells, tau, Weighting::noble_torczynski, k.reference);
+    const double diameter = 2.0 * k.cells * std::sqrt(k.c / pi);
+    EXPECT_TRUE(bplbm::report_relative(k.key, "F/(mu U)", drag, k.reference, 0.03, clock.seconds(),
+                                       bplbm::JsonLine()
+                                           .add("source", "Sangani & Acrivos 1982")
+                                           .add("cells_per_diameter", diameter)
+                                           .add("unit_cell", k.cells)
+                                           .add("tau", tau)
+                                           .add("weighting", "B2")));
+  }
+}
+
+// Mean drag over steps [start, end) of a disc in a periodic box, either moving at +u through
+// fluid initially at rest, or fixed in fluid initially moving at -u (the same flow seen from the
+// disc). Both flows evolve alike by Galilean invariance.
+double mean_drag(bool moving_disc, double u, long start, long end) {
+  FluidConfig cfg;
+  cfg.tau = 0.8;
+  lbm::Solver<lbm::D2Q9> fluid({96, 64, 1}, cfg);
+  fluid.initialize_uniform(1.0, {moving_disc ? 0.0 : -u, 0, 0});
+  ImmersedBoundary<lbm::D2Q9> imb(fluid, Weighting::noble_torczynski);
+  const double radius = 6.0;
+  double sum = 0.0;
+  for (long s = 0; s < end; ++s) {
+    const double x = 30.0 + (moving_disc ? u * s : 0.0);
+    imb.set_particles({particle(1, {x, 31.5, 0}, radius, {moving_disc ? u : 0.0, 0, 0})});
+    fluid.step();
+    if (s >= start) sum += imb.loads()[0].force[0];
+  }
+  return sum / double(end - start);
+}
+
+TEST(ImbGalileanInvariance, MovingDiscDragEqualsFixedDiscInUniformFlow) {
+  bplbm::Stopwatch clock;
+  const double u = 0.02;
+  // 400 steps of averaging = 8 crossings of a cell by the moving disc.
+  const double moving = mean_drag(true, u, 600, 1000);
+  const double fixed = -mean_drag(false, u, 600, 1000);  // same drag, opposite direction
+  EXPECT_TRUE(bplbm::report_relative("galilean_moving_disc", "mean drag, steps 600-1000", -moving,
+                                     fixed, 0.02, clock.seconds(),
+                                     bplbm::JsonLine()
+                                         .add("source", "Galilean invariance (fixed disc run)")
+                                         .add("radius", 6.0)
+                                         .add("speed", u)
+                                         .add("tau", 0.8)));
+}
+
+// Two discs touching with 1% overlap, side by side across a uniform flow: finite forces,
+// equal drags and opposite lifts by the mirror symmetry y -> -y about the contact line.
+TEST(ImbTouchingDiscs, ForcesFiniteAndMirrorSymmetric) {
+  FluidConfig cfg;
+  cfg.tau = 0.8;
+  cfg.force = {2e-6, 0, 0};
+  lbm::Solver<lbm::D2Q9> fluid({80, 81, 1}, cfg);
+  ImmersedBoundary<lbm::D2Q9> imb(fluid, Weighting::noble_torczynski);
+  const double r = 8.0, gap = 2.0 * r * 0.995;  // centre distance: overlap 1% of r
+  imb.set_particles(
+      {particle(1, {40.0, 40.0 - 0.5 * gap, 0}, r), particle(2, {40.0, 40.0 + 0.5 * gap, 0}, r)});
+  fluid.run(3000);
+  const auto& a = imb.loads()[0];
+  const auto& b = imb.loads()[1];
+  for (int d = 0; d < 3; ++d) {
+    ASSERT_TRUE(std::isfinite(a.force[d]) && std::isfinite(b.force[d]));
+    ASSERT_TRUE(std::isfinite(a.torque[d]) && std::isfinite(b.torque[d]));
+  }
+  EXPECT_GT(a.force[0], 0.0);  // dragged along the flow
+  EXPECT_NEAR(a.force[0], b.force[0], 1e-10 * std::fabs(a.force[0]));
+  EXPECT_NEAR(a.force[1], -b.force[1], 1e-10 * std::fabs(a.force[0]));
+  EXPECT_NEAR(a.torque[2], -b.torque[2], 1e-10 * std::fabs(a.torque[2]) + 1e-16);
+}
+
 }  // namespace
