@@ -34,7 +34,8 @@ void expect_bitwise(const std::string& case_key, const std::string& name) {
   EXPECT_NEAR(mass, serial->mass(), 1e-12 * serial->mass());
   const double difference = bplbm::max_population_difference(stem + ".ckpt", stem + "_serial.ckpt");
   EXPECT_TRUE(bplbm::report_absolute(
-      case_key, "max_abs_population_difference_" + name, difference, 0.0, 0.0, clock.seconds(),
+      case_key, "max_abs_population_difference_" + name + "_" + L::name, difference, 0.0, 0.0,
+      clock.seconds(),
       bplbm::JsonLine()
           .add("source", "serial run of the same case (1 rank, same code path)")
           .add("ranks", world.size())
@@ -47,6 +48,10 @@ TEST(MpiBitwise, TaylorGreen2D) {
 }
 TEST(MpiBitwise, TaylorGreen3D) {
   expect_bitwise<lbm::D3Q19>("mpi_bitwise_taylor_green", "taylor_green_3d");
+}
+// D3Q27 has corner velocities: the corner ghosts come through three exchange phases.
+TEST(MpiBitwise, TaylorGreen3DWithCornerVelocities) {
+  expect_bitwise<lbm::D3Q27>("mpi_bitwise_taylor_green", "taylor_green_3d");
 }
 TEST(MpiBitwise, ChannelWithCylinder2D) {
   expect_bitwise<lbm::D2Q9>("mpi_bitwise_obstacle", "channel_2d");
