@@ -8,6 +8,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "update.h"
@@ -62,6 +63,10 @@ FixBpmBond::FixBpmBond(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) 
       if (vtk_every_ <= 0) error->all(FLERR, "Illegal fix bpm/bond command: vtk N needs N > 0");
       vtk_file_ = arg[iarg + 2];
       iarg += 3;
+      if (iarg + 1 < narg && strcmp(arg[iarg], "intact") == 0) {
+        vtk_intact_file_ = arg[iarg + 1];
+        iarg += 2;
+      }
     } else {
       char msg[256];
       snprintf(
@@ -336,11 +341,8 @@ FixBpmBond::BrokenBond unpack_break(const double* v) {
 
 }  // namespace
 
-void FixBpmBond::gather_broken() {
-  std::vector<double> mine;
-  mine.reserve(broken_new_.size() * kValuesPerBreak);
-  for (const BrokenBond& b : broken_new_) pack_break(b, mine);
-  broken_new_.clear();
+// Concatenates every rank's values on rank 0 (in rank order); other ranks get nothing.
+std::vector<double> FixBpmBond::gather_to_root(const std::vector<double>& mine) {
   int count = static_cast<int>(mine.size());
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
@@ -350,11 +352,21 @@ void FixBpmBond::gather_broken() {
       offsets[p] = total;
       total += counts[p];
     }
-  std::vector<double> all(std::max(total, 1));
+  std::vector<double> all(total);
   MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
               0, world);
+  return all;
+}
+
+void FixBpmBond::gather_broken() {
+  std::vector<double> mine;
+  mine.reserve(broken_new_.size() * kValuesPerBreak);
+  for (const BrokenBond& b : broken_new_) pack_break(b, mine);
+  broken_new_.clear();
+  const std::vector<double> all = gather_to_root(mine);
   if (comm->me != 0) return;
-  for (int k = 0; k < total; k += kValuesPerBreak) broken_all_.push_back(unpack_break(&all[k]));
+  for (std::size_t k = 0; k < all.size(); k += kValuesPerBreak)
+    broken_all_.push_back(unpack_break(&all[k]));
   // The same order on any number of ranks: by step, then by atom IDs.
   std::sort(broken_all_.begin(), broken_all_.end(), [](const BrokenBond& a, const BrokenBond& b) {
     if (a.step != b.step) return a.step < b.step;
@@ -389,14 +401,15 @@ void FixBpmBond::restart(char* buf) {
   for (int k = 0; k < n; ++k) broken_all_.push_back(unpack_break(&list[5 + k * kValuesPerBreak]));
 }
 
-// ---------------------------------------------------------------- VTK output of broken bonds
+// ---------------------------------------------------------------- VTK output of the bonds
 
 void FixBpmBond::end_of_step() {
   write_vtk();
+  if (!vtk_intact_file_.empty()) write_intact_vtk();
 }
 
 void FixBpmBond::post_run() {
-  if (vtk_every_ > 0) write_vtk();
+  if (vtk_every_ > 0) end_of_step();
   double counts[4];
   global_counts(counts);
   if (comm->me == 0 && counts[3] > 0.0) {
@@ -409,17 +422,11 @@ void FixBpmBond::post_run() {
 }
 
 // Broken bonds as VTK XML PolyData (points at the contact point, with mode 2 = tension,
-// 3 = shear, the step and time of the break and the two atom IDs). Written to a temporary file
-// and renamed, so a reader sees the whole file or the previous one.
+// 3 = shear, the step and time of the break and the two atom IDs).
 void FixBpmBond::write_vtk() {
   gather_broken();
   if (comm->me != 0) return;
-  const std::string tmp = vtk_file_ + ".tmp";
-  FILE* fp = fopen(tmp.c_str(), "w");
-  if (!fp) {
-    const std::string msg = "Fix bpm/bond: cannot open vtk file " + tmp;
-    error->one(FLERR, msg.c_str());
-  }
+  FILE* fp = open_output(vtk_file_);
   const std::size_t n = broken_all_.size();
   fprintf(fp,
           "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
@@ -446,9 +453,79 @@ void FixBpmBond::write_vtk() {
   fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
   for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k + 1);
   fprintf(fp, "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n");
-  const bool ok = fclose(fp) == 0;
-  if (!ok || std::rename(tmp.c_str(), vtk_file_.c_str()) != 0) {
-    const std::string msg = "Fix bpm/bond: cannot write vtk file " + vtk_file_;
+  close_output(fp, vtk_file_);
+}
+
+// Intact bonds as VTK XML PolyData lines between the two atom centres (nearest images), with
+// cell data id_a, id_b; sorted by atom IDs. Each bond is written by the owner of its lower ID.
+void FixBpmBond::write_intact_vtk() {
+  std::vector<double> mine;
+  double** x = atom->x;
+  const int* tag = atom->tag;
+  for (int i = 0; i < atom->nlocal; ++i)
+    for (int k = 0; k < counts_[i]; ++k) {
+      if (record(i, k).history.state != PairState::bonded || tag[i] > partner(i, k)) continue;
+      int j = atom->map(partner(i, k));
+      if (j < 0) continue;
+      j = domain->closest_image(i, j);
+      const double values[8] = {
+          double(tag[i]), double(partner(i, k)), x[i][0], x[i][1], x[i][2], x[j][0], x[j][1],
+          x[j][2]};
+      mine.insert(mine.end(), values, values + 8);
+    }
+  const std::vector<double> all = gather_to_root(mine);
+  if (comm->me != 0) return;
+  const std::size_t n = all.size() / 8;
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (all[8 * a] != all[8 * b]) return all[8 * a] < all[8 * b];
+    return all[8 * a + 1] < all[8 * b + 1];
+  });
+  FILE* fp = open_output(vtk_intact_file_);
+  fprintf(fp,
+          "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+          "byte_order=\"LittleEndian\">\n<PolyData>\n"
+          "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"0\" NumberOfLines=\"%zu\" "
+          "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
+          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
+          2 * n, n);
+  for (std::size_t k : order) {
+    const double* v = &all[8 * k];
+    fprintf(fp, "%.9g %.9g %.9g\n%.9g %.9g %.9g\n", v[2], v[3], v[4], v[5], v[6], v[7]);
+  }
+  fprintf(fp, "</DataArray>\n</Points>\n<CellData>\n");
+  for (int c = 0; c < 2; ++c) {
+    fprintf(fp, "<DataArray type=\"Int32\" Name=\"%s\" format=\"ascii\">\n",
+            c == 0 ? "id_a" : "id_b");
+    for (std::size_t k : order) fprintf(fp, "%d\n", static_cast<int>(all[8 * k + c]));
+    fprintf(fp, "</DataArray>\n");
+  }
+  fprintf(fp, "</CellData>\n<Lines>\n");
+  fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu %zu\n", 2 * k, 2 * k + 1);
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", 2 * (k + 1));
+  fprintf(fp, "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n");
+  close_output(fp, vtk_intact_file_);
+}
+
+// Output files are written to path.tmp and renamed to path when complete, so a reader sees the
+// whole file or the previous one.
+FILE* FixBpmBond::open_output(const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  FILE* fp = fopen(tmp.c_str(), "w");
+  if (!fp) {
+    const std::string msg = "Fix bpm/bond: cannot open vtk file " + tmp;
+    error->one(FLERR, msg.c_str());
+  }
+  return fp;
+}
+
+void FixBpmBond::close_output(FILE* fp, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  if (fclose(fp) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string msg = "Fix bpm/bond: cannot write vtk file " + path;
     error->one(FLERR, msg.c_str());
   }
 }

@@ -94,7 +94,11 @@ class FixBpmBond : public Fix {
   int unpack_record(const double* buf, Record& r) const;
   void update_exchange_size();
   void gather_broken();
+  std::vector<double> gather_to_root(const std::vector<double>& mine);
+  FILE* open_output(const std::string& path);
+  void close_output(FILE* fp, const std::string& path);
   void write_vtk();
+  void write_intact_vtk();
 
   void set_capacity(int capacity);
   Record& record(int i, int k) { return records_[static_cast<std::size_t>(i) * capacity_ + k]; }
@@ -118,6 +122,7 @@ class FixBpmBond : public Fix {
 
   int vtk_every_ = 0;
   std::string vtk_file_;
+  std::string vtk_intact_file_;         // empty: intact bonds are not written
   std::vector<BrokenBond> broken_new_;  // this rank's breaks not yet gathered
   std::vector<BrokenBond> broken_all_;  // rank 0: every break so far, sorted
 };
