@@ -4,6 +4,10 @@
 bplbm_add_gtest(bpm_force_law_test SOURCES force_law_test.cpp LABELS unit TIMEOUT 60)
 target_include_directories(bpm_force_law_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
 
+if(NOT TARGET bplbm)  # configured with -DBPLBM_WITH_LIGGGHTS=OFF
+  return()
+endif()
+
 # bpm_add_run_test(NAME SOURCE LABELS...): a GoogleTest executable that drives bplbm.
 function(bpm_add_run_test name source)
   bplbm_add_gtest(${name} SOURCES ${source} LABELS ${ARGN} TIMEOUT 300)
