@@ -1,4 +1,5 @@
-// fix bpm/bond's store: a bond to a deleted atom is dropped and counted, never a crash.
+// fix bpm/bond's store (a bond to a deleted atom is dropped and counted, never a crash) and the
+// error messages of bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,4 +27,27 @@ TEST(BpmBondStore, DeletedAtomDropsItsBonds) {
   EXPECT_EQ(rows[0][2], 0.0);
   EXPECT_EQ(rows[1][1], rows[0][1] - 6);
   EXPECT_EQ(rows[1][2], 6.0);
+}
+
+// Bad input stops the run with a message naming the value and what is allowed.
+TEST(BpmInput, ClearErrors) {
+  const auto log_of = [](const std::string& name, const bpm_test::Vars& vars) {
+    const std::string dir = bpm_test::workdir(name);
+    EXPECT_NE(bpm_test::run_bplbm(dir, "two_particle.in", vars), 0);
+    return bpm_test::read_text(dir + "/log.txt");
+  };
+  bpm_test::Vars vars = {{"contact", "linear"}, {"kn", "1.0e5"},    {"bond_fn", "1.0"},
+                         {"bond_fs", "1.0"},    {"create", "none"}, {"x2", "0.002"},
+                         {"v1x", "0.0"},        {"v1y", "0.0"},     {"n1", "1"},
+                         {"v2x", "0.0"},        {"v2y", "0.0"},     {"n2", "1"}};
+  bpm_test::Vars stiff = vars;
+  stiff[1].second = "1.0e9";  // sqrt(m/k) = 1e-7 s < the script's 1e-6 s time step
+  EXPECT_NE(log_of("stiff", stiff).find("exceeds the critical time step"), std::string::npos);
+  bpm_test::Vars create = vars;
+  create[4].second = "sometimes";
+  EXPECT_NE(log_of("create", create).find("create must be setup, step N or none"),
+            std::string::npos);
+  bpm_test::Vars model = vars;
+  model[0].second = "hooke";
+  EXPECT_NE(log_of("model", model).find("contact must be linear or hertz"), std::string::npos);
 }
