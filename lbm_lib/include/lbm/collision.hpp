@@ -138,55 +138,53 @@ LBM_INLINE V trt_omega_minus(const V& omega_plus, T magic) {
   return T(1) / (magic / (T(1) / omega_plus - T(0.5)) + T(0.5));
 }
 
-// Guo forcing source split into its parts symmetric and antisymmetric in c_q,
-// S_q = w_q [ (c_q - u)/cs2 + (c_q.u) c_q/cs2^2 ] . F  (Guo, Zheng & Shi 2002, eq. 20),
-// applied as (1 - omega/2) S_q; TRT weights the two parts with omega+ and omega-.
-template <class L, int q, class V, class T>
-LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, V& symmetric,
-                           T& antisymmetric) {
+// Guo forcing source split into its parts even and odd in c_q,
+// S_q = w_q [ (c_q - u)/cs2 + (c_q.u) c_q/cs2^2 ] . F  (Guo, Zheng & Shi 2002, eq. 20):
+// even = w_q/cs2 ((c_q.F)(c_q.u)/cs2 - u.F), odd = w_q/cs2 (c_q.F). Each part is returned
+// times the caller's `scale` (grouped so that a loop-invariant scale folds into constants).
+template <class L, int q, class V, class T, class S>
+LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, const S& scale_even,
+                           const S& scale_odd, V& even, S& odd) {
   constexpr double inv_cs2 = 1.0 / L::cs2;
   const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
   const T cf = T(L::c[q][0]) * force[0] + T(L::c[q][1]) * force[1] + T(L::c[q][2]) * force[2];
-  symmetric = T(L::w[q] * inv_cs2) * (T(inv_cs2) * cf * cu - uf);
-  antisymmetric = T(L::w[q] * inv_cs2) * cf;
+  even = (scale_even * T(L::w[q] * inv_cs2)) * (T(inv_cs2) * cf * cu - uf);
+  odd = scale_odd * (T(L::w[q] * inv_cs2) * cf);
 }
 
 // Relaxes pre-collision populations f (in place) toward f^eq(rho, u): BGK or TRT with optional
 // Guo forcing. `omega` is 1/tau, already Smagorinsky-corrected when LES is on. Works on the
 // pairs (q, opp q) with the even / odd equilibrium parts; no array of Q equilibria is kept.
 // TRT (Ginzburg et al. 2008) relaxes the even part with omega, the odd part with omega-.
+// The Guo term (1 - omega/2) S_q is added as a shift of the equilibrium parts by
+// (tau - 1/2) S_q, since omega (tau - 1/2) = 1 - omega/2 (per part for TRT).
 template <class L, class F, class V, class T>
 LBM_INLINE void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxation<T>& p) {
   const V base = equilibrium_base<L>(u);
-  V uf{}, omega_minus = omega;
-  if constexpr (F::forcing) uf = u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2];
+  V uf{}, omega_minus = omega, shift_even{}, shift_odd{};
   if constexpr (F::model == CollisionModel::trt) omega_minus = trt_omega_minus(omega, p.magic);
+  if constexpr (F::forcing) {
+    uf = u[0] * p.force[0] + u[1] * p.force[1] + u[2] * p.force[2];
+    shift_even = T(1) / omega - T(0.5);
+    shift_odd = T(1) / omega_minus - T(0.5);
+  }
   static_for<0, L::Q>([&](auto q) {
     constexpr int o = L::opp[q];
     if constexpr (o >= q) {  // each pair (q, opp q) once; q = 0 is its own opposite
       V eq_even, eq_odd;
       equilibrium_parts<L, q>(rho, u, base, eq_even, eq_odd);
-      V s_even{}, s_odd{};
       if constexpr (F::forcing) {
-        T anti;
-        guo_source<L, q>(u, p.force, uf, s_even, anti);
-        s_even *= T(1) - T(0.5) * omega;
-        s_odd = (T(1) - T(0.5) * omega_minus) * anti;
+        V s_even, s_odd;
+        guo_source<L, q>(u, p.force, uf, shift_even, shift_odd, s_even, s_odd);
+        eq_even += s_even;
+        eq_odd += s_odd;
       }
-      if constexpr (F::model == CollisionModel::bgk) {  // f_q += omega (f_q^eq - f_q) + S_q
+      if constexpr (F::model == CollisionModel::bgk) {  // f_q += omega (f_q^eq - f_q)
         f[q] += omega * (eq_even + eq_odd - f[q]);
-        if constexpr (F::forcing) f[q] += s_even + s_odd;
-        if constexpr (o != q) {
-          f[o] += omega * (eq_even - eq_odd - f[o]);
-          if constexpr (F::forcing) f[o] += s_even - s_odd;
-        }
+        if constexpr (o != q) f[o] += omega * (eq_even - eq_odd - f[o]);
       } else {
-        V d_even = omega * (eq_even - T(0.5) * (f[q] + f[o]));
-        V d_odd = omega_minus * (eq_odd - T(0.5) * (f[q] - f[o]));
-        if constexpr (F::forcing) {
-          d_even += s_even;
-          d_odd += s_odd;
-        }
+        const V d_even = omega * (eq_even - T(0.5) * (f[q] + f[o]));
+        const V d_odd = omega_minus * (eq_odd - T(0.5) * (f[q] - f[o]));
         if constexpr (o == q) {
           f[q] += d_even;
         } else {
