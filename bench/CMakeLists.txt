@@ -3,3 +3,4 @@
 add_executable(lbm_roofline lbm_roofline.cpp)
 target_include_directories(lbm_roofline PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(lbm_roofline PRIVATE lbm bplbm_flags)
+add_subdirectory(imb)

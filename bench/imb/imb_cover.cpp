@@ -1,0 +1,106 @@
+// Cost of the immersed moving boundary: time per step of the coupled kernel with 0%, 10% and 40%
+// of the cells covered by discs, relative to the plain kernel of the same run, and the mapping
+// time per coupling step against the number of particles. JSON lines on stdout (and appended to
+// $BPLBM_JSONL). Run: build/bench/imb/imb_cover [--steps N]
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "json_line.hpp"
+#include "lbm/imb/immersed_boundary.hpp"
+#include "lbm/lbm.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double pi = 3.14159265358979323846;
+constexpr int n = 512;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Discs of radius 8 on a square grid whose spacing gives the covered fraction `cover`.
+std::vector<lbm::imb::Particle> disc_grid(double cover, double radius = 8.0) {
+  std::vector<lbm::imb::Particle> discs;
+  if (cover <= 0) return discs;
+  const double spacing = radius * std::sqrt(pi / cover);
+  const int per_row = static_cast<int>(n / spacing);
+  long id = 0;
+  for (int j = 0; j < per_row; ++j)
+    for (int i = 0; i < per_row; ++i) {
+      lbm::imb::Particle p;
+      p.id = id++;
+      p.centre = {(i + 0.5) * spacing, (j + 0.5) * spacing, 0};
+      p.radius = radius;
+      p.velocity = {0.01, 0, 0};
+      discs.push_back(p);
+    }
+  return discs;
+}
+
+// Seconds per step of `steps` steps after a warm-up.
+template <class S>
+double time_per_step(S& fluid, int steps) {
+  fluid.run(20);
+  const auto t0 = Clock::now();
+  fluid.run(steps);
+  return seconds_since(t0) / steps;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int steps = 200;
+  for (int a = 1; a + 1 < argc; ++a)
+    if (std::strcmp(argv[a], "--steps") == 0) steps = std::atoi(argv[a + 1]);
+  lbm::FluidConfig cfg;
+  cfg.tau = 0.8;
+  cfg.guard_interval = 0;
+
+  lbm::Solver<lbm::D2Q9> plain({n, n, 1}, cfg);
+  const double plain_step = time_per_step(plain, steps);
+  const double cells = double(n) * n;
+  for (int percent : {0, 10, 40}) {
+    lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
+    lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
+    const auto discs = disc_grid(percent / 100.0);
+    imb.set_particles(discs);
+    const double step = time_per_step(fluid, steps);
+    const double plain_again = time_per_step(plain, steps);  // bandwidth drifts: bracket it
+    const double reference = 0.5 * (plain_step + plain_again);
+    bplbm::JsonLine()
+        .add("benchmark", "imb_cover_" + std::to_string(percent))
+        .add("lattice", "D2Q9 512^2 double")
+        .add("covered_fraction", double(imb.covered_cells()) / cells)
+        .add("particles", static_cast<long>(discs.size()))
+        .add("time_per_step_relative_to_plain", step / reference)
+        .add("mlups", cells / step * 1e-6)
+        .add("plain_mlups", cells / reference * 1e-6)
+        .add("target", percent == 0 ? "1.0" : (percent == 40 ? "<= 1.6" : "-"))
+        .emit();
+  }
+  // Mapping (coverage + flags) time per coupling step against the number of particles.
+  for (double cover : {0.01, 0.04, 0.16, 0.4}) {
+    lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
+    lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
+    auto discs = disc_grid(cover, 4.0);
+    const int repeats = 20;
+    const auto t0 = Clock::now();
+    for (int r = 0; r < repeats; ++r) {
+      for (auto& p : discs) p.centre[0] += 0.3;  // moved: the covered cells change
+      imb.set_particles(discs);
+    }
+    const double mapping = seconds_since(t0) / repeats;
+    bplbm::JsonLine()
+        .add("benchmark", "imb_mapping")
+        .add("particles", static_cast<long>(discs.size()))
+        .add("covered_cells", static_cast<long>(imb.covered_cells()))
+        .add("mapping_s_per_coupling_step", mapping)
+        .add("mapping_relative_to_plain_step", mapping / plain_step)
+        .emit();
+  }
+  return 0;
+}
