@@ -49,3 +49,11 @@ add_test(NAME fix_lb_imb_error_grain_larger_than_subdomain_np2
                  -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 set_tests_properties(fix_lb_imb_error_grain_larger_than_subdomain_np2 PROPERTIES LABELS unit
                      TIMEOUT 150 PROCESSORS 2)
+
+# 3D settling sphere (ten Cate et al. 2002): heavier, labelled `heavy` (validate.sh --quick
+# leaves it out).
+bplbm_add_gtest(fix_lb_imb_ten_cate SOURCES ten_cate_test.cpp LABELS "validation;heavy"
+                TIMEOUT 1800)
+target_compile_definitions(fix_lb_imb_ten_cate PRIVATE
+  BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_EXAMPLES="${FIX_EXAMPLES}"
+  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
