@@ -4,3 +4,5 @@ bplbm_add_gtest(imb_periodic SOURCES imb_periodic_test.cpp LABELS validation LIB
 set_property(TEST imb_periodic APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
 bplbm_add_gtest(imb_couette SOURCES imb_couette_test.cpp LABELS validation LIBS lbm TIMEOUT 300)
 set_property(TEST imb_couette APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
+bplbm_add_gtest(imb_zick_homsy SOURCES imb_zick_homsy_test.cpp LABELS validation LIBS lbm TIMEOUT 300)
+set_property(TEST imb_zick_homsy APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=1)
