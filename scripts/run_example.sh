@@ -4,7 +4,7 @@
 # out/<name>/. Prints where the ParaView-readable output went.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-default_example=validation/dkt
+default_example=hydraulic_fracture
 name=${1:-$default_example}
 [ $# -gt 0 ] && shift
 

@@ -57,3 +57,9 @@ bplbm_add_gtest(fix_lb_imb_ten_cate SOURCES ten_cate_test.cpp LABELS "validation
 target_compile_definitions(fix_lb_imb_ten_cate PRIVATE
   BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_EXAMPLES="${FIX_EXAMPLES}"
   BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+
+# The hydraulic-fracture example (bpm/contact + fix lb/imb with a pressure source).
+bplbm_add_gtest(fix_lb_imb_examples SOURCES examples_test.cpp LABELS example TIMEOUT 900)
+target_compile_definitions(fix_lb_imb_examples PRIVATE
+  BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_ROOT="${PROJECT_SOURCE_DIR}"
+  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
