@@ -17,6 +17,7 @@ benchmarks=(
   "$b/bench/lbm_roofline"                       # bandwidth probe + LBM kernels vs roofline
   "mpirun --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1 $b/tests/mpi/mpi_scaling_benchmark"
   "$root/bench/bpm_vs_hertz.sh --bplbm $b/bplbm"  # pair bpm/contact vs gran hertz/history
+  "$b/bench/imb/imb_cover"                        # IMB sweep cost vs covered fraction
 )
 status=0
 for cmd in "${benchmarks[@]}"; do
