@@ -20,8 +20,8 @@ function parse(line,    rest, key, val) {
 function num(x) { return (x == "" ? "" : x) }
 BEGIN {
   if (mode == "validation") {
-    print "| case | quantity | value | reference | error | tolerance | pass | wall s | reference source | command |"
-    print "|---|---|---|---|---|---|---|---|---|---|"
+    print "| case | quantity | value | reference | error | tolerance | pass | resolution | wall s | reference source | command |"
+    print "|---|---|---|---|---|---|---|---|---|---|---|"
   } else {
     print "| case | figures | command |"
     print "|---|---|---|"
@@ -32,9 +32,10 @@ BEGIN {
   if (mode == "validation") {
     err = ("rel_error" in field) ? field["rel_error"] " (rel)" : field["abs_error"] " (abs)"
     cmd = ("test" in field) ? "`ctest --test-dir build -R '^" field["test"] "$'`" : ""
-    printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", field["case"], field["quantity"],
+    printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", field["case"], field["quantity"],
            field["value"], field["reference"], err, field["tolerance"],
-           (field["pass"] == "true" ? "yes" : "**NO**"), field["wall_s"], field["source"], cmd
+           (field["pass"] == "true" ? "yes" : "**NO**"), field["resolution"], field["wall_s"],
+           field["source"], cmd
   } else {
     figures = ""
     for (i = 1; i <= nkeys; i++) {
