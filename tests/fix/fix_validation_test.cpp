@@ -184,3 +184,18 @@ TEST(FixLbImb, PermeabilityRisesAsRadiusScaleFalls) {
 }
 
 }  // namespace
+
+namespace {
+
+// `source REGION rate q`: the fluid gains exactly q t of volume, and the output vector reports it.
+TEST(FixLbImb, RateSourceInjectsItsVolume) {
+  const auto run =
+      bplbm_test::run_bplbm("source_rate", std::string(BPLBM_TESTS) + "/in.source_rate");
+  ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+  const auto v = bplbm_test::numbers_after(run.text, "source_rate injected");
+  ASSERT_EQ(v.size(), 3u) << bplbm_test::tail(run.text);  // injected, expected, gained
+  EXPECT_NEAR(v[0], v[1], 1e-12 * v[1]);
+  EXPECT_NEAR(v[2], v[1], 1e-7 * v[1]);  // mass sums over the lattice: round-off
+}
+
+}  // namespace
