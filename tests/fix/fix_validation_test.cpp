@@ -199,3 +199,22 @@ TEST(FixLbImb, RateSourceInjectsItsVolume) {
 }
 
 }  // namespace
+
+namespace {
+
+// Grains deleted and inserted during a coupled run: no stale per-atom data (the per-atom loads
+// sum to the reported total) and the loads stay physical (of the order of the grains' weight,
+// 2 x 1100 kg/m^3 x pi (0.8 mm)^2 x 9.81 = 0.043 N/m).
+TEST(FixLbImb, GrainsCanLeaveAndEnter) {
+  const auto run =
+      bplbm_test::run_bplbm("insert_delete", std::string(BPLBM_TESTS) + "/in.insert_delete");
+  ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+  const auto v = bplbm_test::numbers_after(run.text, "insert_delete atoms");
+  ASSERT_EQ(v.size(), 3u) << bplbm_test::tail(run.text);  // atoms, total, per-atom sum
+  EXPECT_EQ(v[0], 2.0);
+  EXPECT_NEAR(v[1], v[2], 1e-12 * std::fabs(v[1]));
+  EXPECT_GT(v[1], 0.0);
+  EXPECT_LT(v[1], 0.1);
+}
+
+}  // namespace
