@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     const double plain_again = time_per_step(plain, steps);  // bandwidth drifts: bracket it
     const double reference = 0.5 * (plain_step + plain_again);
     bplbm::JsonLine()
-        .add("benchmark", "imb_cover_" + std::to_string(percent))
+        .add("case", "imb_cover_" + std::to_string(percent))
         .add("lattice", "D2Q9 512^2 double")
         .add("covered_fraction", double(imb.covered_cells()) / cells)
         .add("particles", static_cast<long>(discs.size()))
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     }
     const double mapping = seconds_since(t0) / repeats;
     bplbm::JsonLine()
-        .add("benchmark", "imb_mapping")
+        .add("case", "imb_mapping_" + std::to_string(discs.size()))
         .add("particles", static_cast<long>(discs.size()))
         .add("covered_cells", static_cast<long>(imb.covered_cells()))
         .add("mapping_s_per_coupling_step", mapping)
