@@ -32,5 +32,5 @@ echo "run_example: finished. ParaView-readable output in $out:"
 pvd=$(find "$out" -name '*.pvd' | sed "s|^$out/||" | sort)
 [ -n "$pvd" ] && echo "$pvd" | sed 's/^/  fluid time series (open in ParaView): /'
 find "$out" -name '*.vtp' | sed "s|^$out/||; s|_[0-9]*\.vtp$|_*.vtp|" | sort | uniq -c |
-  awk '{ printf "  particle series (open the group in ParaView): %s (%d files)\n", $2, $1 }'
+  awk '{ printf "  VTK PolyData (particles, bonds; open in ParaView): %s (%d file%s)\n", $2, $1, ($1 > 1 ? "s" : "") }'
 true
