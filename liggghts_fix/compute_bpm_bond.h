@@ -2,6 +2,8 @@
 // in tension, bonds broken in shear, bonds dropped with a deleted atom. Per-atom vector: the
 // number of intact bonds of each atom. Documentation: doc/compute_bpm_bond.txt.
 #ifdef COMPUTE_CLASS
+// In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
+ComputeStyle(bpm/bond,ComputeBpmBond)
 #else
 
 #ifndef BPLBM_COMPUTE_BPM_BOND_H

@@ -5,6 +5,8 @@
 // newton off, and the records migrate with the atoms and go into restart files. The fix also
 // decides when bonds are made, keeps the global break counters and writes broken bonds as VTK.
 #ifdef FIX_CLASS
+// In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
+FixStyle(bpm/bond,FixBpmBond)
 #else
 
 #ifndef BPLBM_FIX_BPM_BOND_H

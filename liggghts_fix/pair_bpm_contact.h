@@ -3,6 +3,8 @@
 // with Coulomb friction. The force law is in bpm_force_law.h; the per-pair history lives in
 // fix bpm/bond. Documentation: doc/pair_bpm_contact.txt.
 #ifdef PAIR_CLASS
+// In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
+PairStyle(bpm/contact,PairBpmContact)
 #else
 
 #ifndef BPLBM_PAIR_BPM_CONTACT_H
