@@ -1,5 +1,6 @@
 #include "lbm/coupled_fluid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -74,7 +75,32 @@ class CoupledFluidOn final : public CoupledFluid {
     return fluid_.solver().velocity(local[0], local[1], local[2]);
   }
 
-  std::vector<io::FieldView> output_fields() override { return fluid_.output_fields(); }
+  // The solver's fields, with the grains' solid fraction (IMB coverage, capped at 1) added to
+  // the obstacle cells' in "solid_fraction".
+  std::vector<io::FieldView> output_fields() override {
+    std::vector<io::FieldView> fields = fluid_.output_fields();
+    const auto& block = fluid_.solver().block();
+    const auto& n = block.extent();
+    const auto& offset = block.offset();
+    for (io::FieldView& field : fields) {
+      if (field.name != "solid_fraction") continue;
+      solid_fraction_.assign(field.components[0],
+                             field.components[0] + std::size_t(n[0]) * n[1] * n[2]);
+      for (const imb::CoveredCell& covered : imb_.coverage().cells()) {
+        long x[3];
+        bool owned = true;
+        for (int a = 0; a < 3; ++a) {
+          x[a] = covered.cell[a] - offset[a];
+          owned = owned && x[a] >= 0 && x[a] < n[a];
+        }
+        if (!owned) continue;
+        double& eps = solid_fraction_[std::size_t((x[2] * n[1] + x[1]) * n[0] + x[0])];
+        eps = std::min(1.0, eps + covered.fraction);
+      }
+      field.components[0] = solid_fraction_.data();
+    }
+    return fields;
+  }
   void checkpoint(const std::string& path, const io::UnitParameters& units) const override {
     fluid_.checkpoint(path, units);
   }
@@ -137,6 +163,7 @@ class CoupledFluidOn final : public CoupledFluid {
 
   mpi::DistributedSolver<L> fluid_;
   imb::ImmersedBoundary<L> imb_;
+  std::vector<double> solid_fraction_;  // output buffer
   std::vector<FluidSource> sources_;
   std::vector<double> mass_added_;
 };
