@@ -35,7 +35,6 @@ namespace {
 
 constexpr int kHydroValues = 6;  // force x y z, torque x y z
 constexpr double kMaxMach = 0.3;
-constexpr double kLatticeSoundSpeed = 0.5773502691896258;  // sqrt(1/3)
 const char* const kFaceNames[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 
 // Global vector layout (doc/fix_lb_imb.txt): fixed entries, then two per source.
@@ -303,7 +302,7 @@ void FixLbImb::create_fluid() {
       spec.type = lbm::BoundaryType(type);
       for (int c = 0; c < 3; ++c) spec.velocity[c] = units_->to_lattice_velocity(f.value[c]);
       if (spec.type == lbm::BoundaryType::pressure)
-        spec.density = 1.0 + units_->to_lattice_pressure(f.value[0]) / (1.0 / 3.0);
+        spec.density = units_->to_lattice_density(f.value[0]);
     }
   }
 
@@ -318,7 +317,7 @@ void FixLbImb::create_fluid() {
   setup.faces = faces;
   setup.weighting =
       s_.weighting_b2 ? lbm::imb::Weighting::noble_torczynski : lbm::imb::Weighting::fraction;
-  setup.initial_density = 1.0 + 3.0 * units_->to_lattice_pressure(s_.init_pressure);
+  setup.initial_density = units_->to_lattice_density(s_.init_pressure);
   for (int a = 0; a < 3; ++a)
     setup.initial_velocity[a] = units_->to_lattice_velocity(s_.init_velocity[a]);
 
@@ -492,7 +491,7 @@ void FixLbImb::map_grains() {
 // Either stops the run with a last VTK dump.
 void FixLbImb::check_fluid() {
   char msg[1024];
-  const double mach = fluid_->max_speed() / kLatticeSoundSpeed;
+  const double mach = units_->mach(fluid_->max_speed() * units_->velocity_factor());
   if (mach > kMaxMach) {
     if (vtk_) write_vtk();
     std::snprintf(
@@ -575,7 +574,7 @@ void FixLbImb::update_source_values() {
     const Source& src = s_.sources[k];
     if (src.pressure) {
       const double ramp = src.ramp > 0 ? std::min(1.0, elapsed / src.ramp) : 1.0;
-      fluid_->set_source_value(int(k), 1.0 + 3.0 * units_->to_lattice_pressure(src.value * ramp));
+      fluid_->set_source_value(int(k), units_->to_lattice_density(src.value * ramp));
     } else {
       fluid_->set_source_value(int(k), src.value * units_->dt() / cell_volume());
     }
@@ -644,7 +643,7 @@ double FixLbImb::compute_vector(int n) {
     case kMaxVelocity:
       return fluid_->max_speed() * units_->velocity_factor();
     case kMaxMachNumber:
-      return fluid_->max_speed() / kLatticeSoundSpeed;
+      return units_->mach(fluid_->max_speed() * units_->velocity_factor());
     case kForceX:
     case kForceY:
     case kForceZ:
@@ -663,8 +662,7 @@ double FixLbImb::compute_vector(int n) {
   const int source = (n - kFixedEntries) / 2;
   if ((n - kFixedEntries) % 2 == 0)  // injected volume: mass added / rho_f
     return fluid_->source_mass_added(source) * cell_volume();
-  // mean source pressure, p = cs2 (rho - rho0)
-  return (fluid_->source_mean_density(source) - 1.0) / 3.0 * units_->pressure_factor();
+  return units_->pressure_of_lattice_density(fluid_->source_mean_density(source));
 }
 
 double FixLbImb::memory_usage() {

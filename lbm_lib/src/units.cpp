@@ -54,6 +54,14 @@ double Units::force_factor(int dimension) const {
   return rho_ * std::pow(dx_, dimension + 1) / (dt_ * dt_);
 }
 
+double Units::to_lattice_density(double p) const {
+  return 1.0 + to_lattice_pressure(p) / cs2;
+}
+
+double Units::pressure_of_lattice_density(double rho) const {
+  return cs2 * (rho - 1.0) * pressure_factor();
+}
+
 double Units::mach(double speed) const {
   return to_lattice_velocity(speed) / std::sqrt(cs2);
 }

@@ -35,6 +35,10 @@ class Units {
   double to_lattice_force_density(double f) const { return f / force_density_factor(); }
   double to_lattice_pressure(double p) const { return p / pressure_factor(); }
 
+  // Pressure relative to the reference <-> lattice density: p = cs2 (rho - rho0), rho0 = 1.
+  double to_lattice_density(double p) const;
+  double pressure_of_lattice_density(double rho) const;
+
   // Mach number u_lattice / cs of a physical speed, and Reynolds number U L / nu.
   double mach(double speed) const;
   double reynolds(double speed, double length) const { return speed * length / nu_; }
