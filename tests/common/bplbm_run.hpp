@@ -3,6 +3,8 @@
 #ifndef BPLBM_TESTS_BPLBM_RUN_HPP
 #define BPLBM_TESTS_BPLBM_RUN_HPP
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -72,6 +74,15 @@ inline std::vector<std::vector<double>> read_table(const std::string& path) {
     if (!row.empty()) rows.push_back(row);
   }
   return rows;
+}
+
+// Largest |a - b| / max(|a|, |b|) over equal-length lists of numbers (0 where they are equal).
+inline double max_relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+    if (a[k] != b[k])
+      worst = std::max(worst, std::fabs(a[k] - b[k]) / std::max(std::fabs(a[k]), std::fabs(b[k])));
+  return worst;
 }
 
 // The last lines of `text`, for failure messages.

@@ -66,12 +66,11 @@ TEST(FixLbImb, SettlingTrajectoryIndependentOfRankCount) {
   double worst = 0;
   for (std::size_t r = 1; r < trajectories.size(); ++r) {
     ASSERT_EQ(trajectories[r].size(), trajectories[0].size());
-    for (std::size_t i = 0; i < trajectories[0].size(); ++i)
-      for (std::size_t k = 0; k < trajectories[0][i].size(); ++k) {
-        const double a = trajectories[0][i][k], b = trajectories[r][i][k];
-        if (a != b)
-          worst = std::max(worst, std::fabs(a - b) / std::max(std::fabs(a), std::fabs(b)));
-      }
+    for (std::size_t i = 0; i < trajectories[0].size(); ++i) {
+      ASSERT_EQ(trajectories[r][i].size(), trajectories[0][i].size());
+      worst = std::max(worst,
+                       bplbm_test::max_relative_difference(trajectories[0][i], trajectories[r][i]));
+    }
   }
   EXPECT_TRUE(bplbm::report_absolute(
       "settling_mpi_identical", "max_rel_difference_1_2_4_ranks", worst, 0.0, 1e-9, clock.seconds(),
@@ -99,9 +98,7 @@ TEST(FixLbImb, RestartContinuesIdentically) {
   const auto b = bplbm_test::numbers_after(second.text, "final");
   ASSERT_EQ(a.size(), 6u) << bplbm_test::tail(whole.text);
   ASSERT_EQ(b.size(), a.size()) << bplbm_test::tail(second.text);
-  double worst = 0;
-  for (std::size_t k = 0; k < a.size(); ++k)
-    if (a[k] != b[k]) worst = std::max(worst, std::fabs(a[k] - b[k]) / std::fabs(a[k]));
+  const double worst = bplbm_test::max_relative_difference(a, b);
   EXPECT_TRUE(bplbm::report_absolute(
       "fix_restart_identical", "max_rel_difference", worst, 0.0, 0.0, clock.seconds(),
       bplbm::JsonLine()
