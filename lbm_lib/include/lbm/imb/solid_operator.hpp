@@ -41,74 +41,109 @@ struct SolidMoments {
   V covariance[6] = {};
 };
 
-// Even part (in c_q) that the covariance adds to the share mean of the equilibrium:
-// <f_q^eq(rho, u_s)> = f_q^eq(rho, m1) + w_q rho ((c_q c_q : C) / (2 cs2^2) - tr C / (2 cs2)).
-template <class L, int q, class V, class T = simd::scalar_t<V>>
-LBM_INLINE V covariance_even_part(const V& rho, const V* c2) {
-  constexpr int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
-  constexpr double inv_cs2 = 1.0 / L::cs2;
-  V ccc{};  // c_q c_q : C
-  add_multiple<cx * cx>(ccc, c2[0]);
-  add_multiple<cy * cy>(ccc, c2[1]);
-  add_multiple<cz * cz>(ccc, c2[2]);
-  if constexpr (cx * cy != 0 || cx * cz != 0 || cy * cz != 0) {
-    V off_diagonal{};
-    add_multiple<cx * cy>(off_diagonal, c2[3]);
-    add_multiple<cx * cz>(off_diagonal, c2[4]);
-    add_multiple<cy * cz>(off_diagonal, c2[5]);
-    ccc += T(2) * off_diagonal;
-  }
-  V trace = c2[0] + c2[1];
-  if constexpr (L::D == 3) trace += c2[2];
-  return (T(L::w[q]) * rho) * (T(0.5 * inv_cs2 * inv_cs2) * ccc - T(0.5 * inv_cs2) * trace);
-}
-
 // The IMB collision of one cell (or pack) from its pre-collision populations f:
 //   out_q = f_q + (1 - B) Omega_q^fluid + B ([f_{-q} - f_{-q}^eq] - f_q + <f_q^eq(rho, u_s)>)
-// (Noble & Torczynski 1998, eq. 8), Omega^fluid the core's collision (cell::relax) with the
-// cell's own relaxation time (Smagorinsky with LES; else `fixed` = cell::rates_of_tau(p.tau),
-// computed once per sweep). `Shared`: the cell may be shared by several particles (m's
-// covariance is used). Returns B, rho, j and the equilibrium velocity u in the arguments for
-// the momentum transfer (solid_momentum_transfer).
+// (Noble & Torczynski 1998, eq. 8), Omega^fluid the core's collision (relax in collision.hpp:
+// BGK or TRT, Guo forcing) with the cell's own relaxation time (Smagorinsky with LES; else
+// `fixed` = cell::rates_of_tau(p.tau), computed once per sweep). `Shared`: the cell may be shared
+// by several particles (m's covariance is used). Returns B, rho, j and the equilibrium velocity
+// u in the arguments for the momentum transfer (solid_momentum_transfer).
+//
+// Evaluated per pair (q, -q) on the parts even and odd in c_q, P = f_q + f_{-q} and
+// M = f_q - f_{-q}, with om = (1 - B) omega and om_ = (1 - B) omega_minus:
+//   even: (1 - om) P / 2 + (om - B) f_q^eq,even(rho, u) + B <f_q^eq,even(rho, u_s)> + om G_even
+//   odd:  (1 - om_ - 2B) M / 2 + (om_ + B) f_q^eq,odd(rho, u) + B f_q^eq,odd(rho, m1) + om_ G_odd
+// (G: the Guo source times tau - 1/2 per part, as in relax). The second-order equilibrium
+// (Qian, d'Humieres & Lallemand 1992) is linear in its moments: even part w_q (Z + c_q c_q : S /
+// (2 cs2^2)) with Z = rho (1 - u.u / (2 cs2)), S = rho u u; odd part w_q c_q . V / cs2 with
+// V = rho u. So the weighted sums above are one equilibrium of the weighted moments
+//   Z = (om - B) rho (1 - u.u / (2 cs2)) + B rho (1 - (m1.m1 + tr C) / (2 cs2)),
+//   S = (om - B) rho u u + B rho (m1 m1 + C),   V = (om_ + B) rho u + B rho m1,
+// the share mean <.> entering through the share moments m1 and C (SolidMoments).
 template <class L, class F, Weighting W, bool Shared, class V, class T>
 LBM_INLINE void collide_covered(const V* f, const V& eps, const SolidMoments<V>& m,
                                 const Relaxation<T>& p, const cell::Rates<T>& fixed, V* out, V& b,
                                 V& rho, V* j, V* u) {
-  constexpr int Q = L::Q;
+  constexpr int D = L::D;
+  constexpr double inv_cs2 = 1.0 / L::cs2;
   cell::moments<L>(f, rho, j);
-  cell::velocity<F::forcing, L::D>(rho, j, p.force, T(1), u);
-  // (1 - B) Omega^fluid is the core's relaxation with both rates times (1 - B); the Guo shifts
-  // (tau - 1/2 per part) stay, so the forcing term is scaled with it.
-  cell::Rates<V> rates;
+  cell::velocity<F::forcing, D>(rho, j, p.force, T(1), u);
+  // om, om_ and the Guo scales om (tau - 1/2), om_ (tau_ - 1/2) from the cell's rates.
+  V omega, omega_minus, scale_even{}, scale_odd{};
+  auto covered_rates = [&](const auto& tau, const auto& rates) {
+    b = solid_weight<W>(eps, tau);
+    const V fluid_weight = T(1) - b;
+    omega = fluid_weight * rates.omega;
+    omega_minus = fluid_weight * rates.omega_minus;
+    if constexpr (F::forcing) {
+      scale_even = omega * rates.shift_even;
+      scale_odd = omega_minus * rates.shift_odd;
+    }
+  };
   if constexpr (F::les) {
     const V tau = cell::smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
-    rates = cell::rates_of_tau<F>(tau, p);
-    b = solid_weight<W>(eps, tau);
+    covered_rates(tau, cell::rates_of_tau<F>(tau, p));
   } else {
-    rates = {fixed.omega + V{}, fixed.omega_minus + V{}, fixed.shift_even + V{},
-             fixed.shift_odd + V{}};
-    b = solid_weight<W>(eps, p.tau);
+    covered_rates(p.tau, fixed);
   }
-  const V fluid_weight = T(1) - b;
-  rates.omega *= fluid_weight;
-  rates.omega_minus *= fluid_weight;
-  for (int q = 0; q < Q; ++q) out[q] = f[q];
-  cell::relax<L, F>(out, rho, u, rates, p);  // out = f + (1 - B) Omega^fluid
-  const V base = cell::equilibrium_base<L>(u);
-  const V solid_base = cell::equilibrium_base<L>(m.m1);
-  static_for<0, Q>([&](auto q) {
+  // The weighted moments Z, S (off-diagonal entries doubled: xy, xz, yz) and V.
+  const V rho_even = (omega - b) * rho, rho_odd = (omega_minus + b) * rho, rho_solid = b * rho;
+  V solid_base = cell::equilibrium_base<L>(m.m1);
+  if constexpr (Shared) {
+    V trace = m.covariance[0] + m.covariance[1];
+    if constexpr (D == 3) trace += m.covariance[2];
+    solid_base -= T(0.5 * inv_cs2) * trace;
+  }
+  const V z = rho_even * cell::equilibrium_base<L>(u) + rho_solid * solid_base;
+  V fluid_u[3], solid_u[3], v[3];
+  for (int a = 0; a < D; ++a) {
+    fluid_u[a] = rho_even * u[a];
+    solid_u[a] = rho_solid * m.m1[a];
+    v[a] = rho_odd * u[a] + solid_u[a];
+  }
+  constexpr int first[6] = {0, 1, 2, 0, 0, 1}, second[6] = {0, 1, 2, 1, 2, 2};
+  V s[6] = {};
+  for (int k = 0; k < 6; ++k) {
+    const int a = first[k], c = second[k];
+    if (a >= D || c >= D) continue;
+    s[k] = fluid_u[a] * u[c] + solid_u[a] * m.m1[c];
+    if constexpr (Shared) s[k] += rho_solid * m.covariance[k];
+    if (a != c) s[k] *= T(2);
+  }
+  V uf{};
+  if constexpr (F::forcing) {
+    uf = u[0] * p.force[0] + u[1] * p.force[1];
+    if constexpr (D == 3) uf += u[2] * p.force[2];
+  }
+  const V keep_even = T(1) - omega;
+  const V half_keep_even = T(0.5) * keep_even;
+  const V half_keep_odd = T(0.5) * (T(1) - omega_minus - T(2) * b);
+  static_for<0, L::Q>([&](auto q) {
     constexpr int o = L::opp[q];
     if constexpr (o >= q) {
-      V eq_even, eq_odd, s_even, s_odd;
-      cell::equilibrium_parts<L, q>(rho, u, base, eq_even, eq_odd);
-      cell::equilibrium_parts<L, q>(rho, m.m1, solid_base, s_even, s_odd);
-      if constexpr (Shared) s_even += covariance_even_part<L, q>(rho, m.covariance);
-      // Solid term of q: [f_o - (even - odd)] - f_q + (s_even + s_odd) = common + odd_sum,
-      // of o: [f_q - (even + odd)] - f_o + (s_even - s_odd) = common - odd_sum.
-      const V common = s_even - eq_even;
-      const V odd_sum = (f[o] - f[q]) + eq_odd + s_odd;
-      out[q] += b * (common + odd_sum);
-      if constexpr (o != q) out[o] += b * (common - odd_sum);
+      constexpr int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
+      V ccs = empty_sum<V>();  // c_q c_q : S
+      add_multiple<cx * cx>(ccs, s[0]);
+      add_multiple<cy * cy>(ccs, s[1]);
+      add_multiple<cz * cz>(ccs, s[2]);
+      add_multiple<cx * cy>(ccs, s[3]);
+      add_multiple<cx * cz>(ccs, s[4]);
+      add_multiple<cy * cz>(ccs, s[5]);
+      V even = T(L::w[q]) * z + T(L::w[q] * 0.5 * inv_cs2 * inv_cs2) * ccs;
+      V source_even{}, source_odd{};
+      if constexpr (F::forcing) {
+        cell::guo_source<L, q>(u, p.force, uf, scale_even, scale_odd, source_even, source_odd);
+        even += source_even;
+      }
+      if constexpr (o == q) {  // the rest population: even part only, P / 2 = f_q
+        out[q] = keep_even * f[q] + even;
+      } else {
+        even += half_keep_even * (f[q] + f[o]);
+        V odd = T(L::w[q] * inv_cs2) * dot<cx, cy, cz>(v) + half_keep_odd * (f[q] - f[o]);
+        if constexpr (F::forcing) odd += source_odd;
+        out[q] = even + odd;
+        out[o] = even - odd;
+      }
     }
   });
 }
