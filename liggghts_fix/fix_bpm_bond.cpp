@@ -259,6 +259,7 @@ void FixBpmBond::drop(int i, int id) {
 }
 
 void FixBpmBond::remove(int i, int k) {
+  ++layout_;
   const int last = --counts_[i];
   partner(i, k) = partner(i, last);
   record(i, k) = record(i, last);
@@ -274,11 +275,13 @@ void FixBpmBond::set_capacity(int capacity) {
       records[static_cast<std::size_t>(i) * capacity + k] = record(i, k);
     }
   capacity_ = capacity;
+  ++layout_;
   partners_.swap(partners);
   records_.swap(records);
 }
 
 void FixBpmBond::grow_arrays(int nmax) {
+  ++layout_;
   nmax_ = nmax;
   counts_.resize(nmax, 0);
   partners_.resize(static_cast<std::size_t>(nmax) * capacity_);
@@ -286,6 +289,7 @@ void FixBpmBond::grow_arrays(int nmax) {
 }
 
 void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
+  ++layout_;
   counts_[j] = counts_[i];
   for (int k = 0; k < counts_[i]; ++k) {
     partner(j, k) = partner(i, k);
@@ -294,6 +298,7 @@ void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
 }
 
 void FixBpmBond::set_arrays(int i) {
+  ++layout_;
   counts_[i] = 0;
 }
 
@@ -333,6 +338,7 @@ int FixBpmBond::pack_exchange(int i, double* buf) {
 int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
   const int n = static_cast<int>(buf[0]);
   if (n > capacity_) set_capacity(std::max(n, 2 * capacity_));
+  ++layout_;
   counts_[nlocal] = n;
   int m = 1;
   for (int k = 0; k < n; ++k, m += kValuesPerRecord)

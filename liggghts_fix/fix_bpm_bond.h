@@ -28,7 +28,8 @@ class FixBpmBond : public Fix {
   // its first evaluation after a neighbor list build, and this fix brings the copies up to date
   // before atoms migrate and at the end of a run (sync_copies()), and reads through them where
   // it reports mid-run (current()).
-  struct Record {
+  // One cache line each (64 bytes, aligned), so reading a record touches one line.
+  struct alignas(64) Record {
     bplbm::bpm::PairHistory history;
     long stamp = -1;  // last pair evaluation that saw this pair
   };
@@ -87,6 +88,13 @@ class FixBpmBond : public Fix {
     for (int k = 0; k < counts_[i]; ++k) found = ids[k] == partner ? k : found;
     return found < 0 ? nullptr : &records_[first + found];
   }
+  // A record by its index in the store, and the index of a record. An index stays valid until
+  // layout() changes (an int: 2^31 records of 64 bytes would need 128 GiB): it changes whenever
+  // records move (one removed, the store re-laid out, an atom's records copied, cleared or
+  // received), not when one is added without moving others.
+  Record* at(int index) { return &records_[index]; }
+  int index_of(const Record* r) const { return static_cast<int>(r - records_.data()); }
+  unsigned long layout() const { return layout_; }
   // Adds an empty record for atom i's pair with atom ID `partner`. May move all records: find
   // them again afterwards.
   void add(int i, int partner);
@@ -127,7 +135,8 @@ class FixBpmBond : public Fix {
   // Atom i's records are slots [i * capacity_, i * capacity_ + counts_[i]) of records_ and
   // partners_ (partner atom IDs, apart for a fast find); capacity_ doubles when an atom needs
   // more, so there is no fixed number of bonds per atom.
-  int capacity_ = 4;  // small, so that every test also exercises the growth
+  int capacity_ = 4;          // small, so that every test also exercises the growth
+  unsigned long layout_ = 1;  // see layout()
   int nmax_ = 0;
   std::vector<int> counts_;
   std::vector<int> partners_;

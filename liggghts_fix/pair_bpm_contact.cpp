@@ -308,6 +308,10 @@ bpm::PairHistory PairBpmContact::make_bond(const BondCoeff& c, int tag_a, int ta
 // neighbor list are dropped, in a sweep: the first evaluation after a neighbor list build, when
 // the records of both atoms are found and stamped. Between builds only a's record is read and
 // written, and a pair whose history ends is dropped from both atoms at once.
+//
+// Finding a record means scanning the atom's partner list; where an evaluation neither moved
+// records nor followed a list build, the next one takes the records' indices from slots_ instead
+// (the same records: the results do not depend on it).
 void PairBpmContact::compute(int eflag, int vflag) {
   if (eflag || vflag)
     ev_setup(eflag, vflag);
@@ -340,10 +344,18 @@ void PairBpmContact::compute(int eflag, int vflag) {
   const int* numneigh = list->numneigh;
   int** firstneigh = list->firstneigh;
 
+  const unsigned long layout = store_->layout();
+  bool cached = !sweep && slots_layout_ == layout;
+  if (!cached) {
+    std::size_t entries = 0;
+    for (int ii = 0; ii < inum; ++ii) entries += numneigh[ilist[ii]];
+    slots_.resize(entries);
+  }
+  std::size_t slot = 0;  // list entry
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const int* jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
+    for (int jj = 0; jj < numneigh[i]; ++jj, ++slot) {
       const int j = jlist[jj] & NEIGHMASK;
       // The branches of this loop are chosen by data (which atom has the lower ID, which is a
       // ghost) and would be mispredicted often: they are computed without branching.
@@ -360,16 +372,29 @@ void PairBpmContact::compute(int eflag, int vflag) {
       const double radsum = ra + rb;
       const double overlap = radsum - r;
 
-      FixBpmBond::Record* rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
       // b's record is the history where a is a ghost; otherwise a copy, needed in a sweep (and
-      // where a has no record, as then b has none either).
-      const bool look_b = own_b & (sweep | !rec_a);
-      FixBpmBond::Record* rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
+      // where a has no record, as then b has none either). slots_ holds the history's index.
+      FixBpmBond::Record *rec_a, *rec_b;
+      bool look_b;
+      if (cached) {
+        const int index = slots_[slot];
+        FixBpmBond::Record* history = index < 0 ? nullptr : store_->at(index);
+        rec_a = own_a ? history : nullptr;
+        look_b = own_b & !rec_a;
+        rec_b = look_b ? history : nullptr;
+      } else {
+        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
+        look_b = own_b & (sweep | !rec_a);
+        rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
+      }
       FixBpmBond::Record* known = rec_a ? rec_a : rec_b;
       const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
                             overlap > -tolerance * 0.5 * radsum &&
                             !(known && known->history.state == bpm::PairState::bonded);
-      if (!known && overlap <= 0.0 && !bond_now) continue;
+      if (!known && overlap <= 0.0 && !bond_now) {
+        if (!cached) slots_[slot] = -1;
+        continue;
+      }
 
       const double rinv = 1.0 / r;
       const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
@@ -411,7 +436,8 @@ void PairBpmContact::compute(int eflag, int vflag) {
         if (own_b) store_->drop(b, tag[a]);
         rec_a = rec_b = nullptr;
       }
-      if (keep & ((own_a & !rec_a) | (look_b & !rec_b))) {
+      const bool add = keep & ((own_a & !rec_a) | (look_b & !rec_b));
+      if (add) {
         if (h != &fresh) {  // add() may move the records
           fresh = *h;
           h = &fresh;
@@ -420,6 +446,11 @@ void PairBpmContact::compute(int eflag, int vflag) {
         if (look_b && !rec_b) store_->add(b, tag[a]);
         rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
         rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
+      }
+      if (store_->layout() != layout) cached = false;  // records moved: find them from now on
+      if (!cached || add) {
+        const FixBpmBond::Record* history = rec_a ? rec_a : rec_b;
+        slots_[slot] = history ? store_->index_of(history) : -1;
       }
       for (FixBpmBond::Record* rec : {rec_a, rec_b})
         if (rec) {
@@ -455,5 +486,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
     }
   }
   if (sweep) store_->remove_unseen(stamp, stamped);
+  // The indices found are valid if no record moved since the first was taken.
+  slots_layout_ = store_->layout() == layout ? layout : 0;
   if (bonding) store_->bonds_made();
 }

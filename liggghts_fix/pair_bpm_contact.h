@@ -43,6 +43,10 @@ class PairBpmContact : public Pair {
   class FixBpmBond* store_ = nullptr;
   double max_radius_ = 0.0;
   double local_damping_ = 0.0;  // alpha of Cundall's local damping, applied by fix bpm/bond
+  // Per neighbor-list entry, in list order, the store index of the pair's history (-1: none),
+  // valid while the list and the store's layout are those of slots_layout_ (0: invalid).
+  std::vector<int> slots_;
+  unsigned long slots_layout_ = 0;
 };
 
 }  // namespace LAMMPS_NS
