@@ -300,10 +300,10 @@ class ImmersedBoundary {
 
   LBM_INLINE void prefetch_sources(const CoveredPack& pack, const Index* pull) const {
     const T* src = solver_.block().src_base() + pack.base;
-    static_for<0, L::Q>([&](auto q) {
+    for (int q = 0; q < L::Q; ++q) {
       __builtin_prefetch(src + pull[q]);
       __builtin_prefetch(src + pull[q] + (W - 1));
-    });
+    }
   }
 
   template <class F, Weighting Wt, bool Shared>
