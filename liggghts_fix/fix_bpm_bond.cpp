@@ -214,15 +214,13 @@ int FixBpmBond::intact_bonds(int i) {
   return n;
 }
 
-// The up-to-date record of atom i's k-th pair: that of the partner where the partner has the
-// lower ID and is owned here too (see Record), else i's own.
+// The up-to-date record of atom i's k-th pair: that of the partner where the partner is owned
+// here too and has the lower local index (see Record), else i's own.
 const FixBpmBond::Record& FixBpmBond::current(int i, int k) {
   const int id = partner(i, k);
-  if (id < atom->tag[i]) {
-    const int m = atom->map(id);
-    if (m >= 0 && m < atom->nlocal && atom->tag[m] == id)
-      if (const Record* lower = find(m, atom->tag[i])) return *lower;
-  }
+  const int m = atom->map(id);
+  if (m >= 0 && m < i && atom->tag[m] == id)
+    if (const Record* lower = find(m, atom->tag[i])) return *lower;
   return record(i, k);
 }
 
@@ -239,7 +237,7 @@ void FixBpmBond::global_counts(double counts[4]) {
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
     for (int k = 0; k < counts_[i]; ++k)
-      if (record(i, k).history.state == PairState::bonded && tag[i] < partner(i, k))
+      if (tag[i] < partner(i, k) && current(i, k).history.state == PairState::bonded)
         local[0] += 1.0;
   MPI_Allreduce(local, counts, 4, MPI_DOUBLE, MPI_SUM, world);
 }
@@ -544,7 +542,7 @@ void FixBpmBond::write_intact_vtk() {
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
     for (int k = 0; k < counts_[i]; ++k) {
-      if (record(i, k).history.state != PairState::bonded || tag[i] > partner(i, k)) continue;
+      if (tag[i] > partner(i, k) || current(i, k).history.state != PairState::bonded) continue;
       int j = atom->map(partner(i, k));
       if (j < 0) continue;
       j = domain->closest_image(i, j);

@@ -23,11 +23,12 @@ namespace LAMMPS_NS {
 
 class FixBpmBond : public Fix {
  public:
-  // Where one rank owns both atoms of a pair, the record of the lower-ID atom is the pair's
-  // history and that of the other atom a copy: pair_style bpm/contact updates the copy only in
-  // its first evaluation after a neighbor list build, and this fix brings the copies up to date
-  // before atoms migrate and at the end of a run (sync_copies()), and reads through them where
-  // it reports mid-run (current()).
+  // Where one rank owns both atoms of a pair, the record of the atom with the lower local index
+  // is the pair's history and that of the other atom a copy: pair_style bpm/contact updates the
+  // copy only in its first evaluation after a neighbor list build, and this fix brings the copies
+  // up to date before atoms migrate and at the end of a run (sync_copies()), and reads through them
+  // where it reports mid-run (current()).
+  //
   // One cache line each (64 bytes, aligned), so reading a record touches one line.
   struct alignas(64) Record {
     bplbm::bpm::PairHistory history;

@@ -303,11 +303,13 @@ bpm::PairHistory PairBpmContact::make_bond(const BondCoeff& c, int tag_a, int ta
 // and b (newton off: both see the pair) compute bit-identical forces and histories, and each
 // stores them with its own atom. A break is counted by the rank that owns a.
 //
-// Where this rank owns both atoms, a's record is the pair's history and b's is a copy
-// (FixBpmBond::Record). The copy is brought up to date, and the records of pairs that left the
-// neighbor list are dropped, in a sweep: the first evaluation after a neighbor list build, when
-// the records of both atoms are found and stamped. Between builds only a's record is read and
-// written, and a pair whose history ends is dropped from both atoms at once.
+// Where this rank owns both atoms, the record of the atom with the lower local index p is the
+// pair's history and that of the other atom q a copy (FixBpmBond::Record); p is the list's
+// centre atom i (the half list holds an owned pair once, with j > i), so the histories are read
+// atom after atom in memory order. The copy is brought up to date, and the records of pairs that
+// left the neighbor list are dropped, in a sweep: the first evaluation after a neighbor list
+// build, when the records of both atoms are found and stamped. Between builds only p's record is
+// read and written, and a pair whose history ends is dropped from both atoms at once.
 //
 // Finding a record means scanning the atom's partner list; where an evaluation neither moved
 // records nor followed a list build, the next one takes the records' indices from slots_ instead
@@ -372,22 +374,21 @@ void PairBpmContact::compute(int eflag, int vflag) {
       const double radsum = ra + rb;
       const double overlap = radsum - r;
 
-      // b's record is the history where a is a ghost; otherwise a copy, needed in a sweep (and
-      // where a has no record, as then b has none either). slots_ holds the history's index.
-      FixBpmBond::Record *rec_a, *rec_b;
-      bool look_b;
+      // The history is p's record (p, the lower index, is owned: ghosts come after the owned
+      // atoms). q's is a copy if q is owned, needed in a sweep (and where p has no record, as
+      // then q has none either). slots_ holds the history's index.
+      const int p = std::min(i, j), q = i ^ j ^ p;
+      const bool own_q = q < nlocal;
+      FixBpmBond::Record* rec_p;
       if (cached) {
         const int index = slots_[slot];
-        FixBpmBond::Record* history = index < 0 ? nullptr : store_->at(index);
-        rec_a = own_a ? history : nullptr;
-        look_b = own_b & !rec_a;
-        rec_b = look_b ? history : nullptr;
+        rec_p = index < 0 ? nullptr : store_->at(index);
       } else {
-        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
-        look_b = own_b & (sweep | !rec_a);
-        rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
+        rec_p = store_->find(p, tag[q]);
       }
-      FixBpmBond::Record* known = rec_a ? rec_a : rec_b;
+      const bool look_q = own_q & (sweep | !rec_p);
+      FixBpmBond::Record* rec_q = look_q ? store_->find(q, tag[p]) : nullptr;
+      FixBpmBond::Record* known = rec_p ? rec_p : rec_q;
       const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
                             overlap > -tolerance * 0.5 * radsum &&
                             !(known && known->history.state == bpm::PairState::bonded);
@@ -432,34 +433,33 @@ void PairBpmContact::compute(int eflag, int vflag) {
       // drops it, otherwise it is dropped now.
       const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
       if (!keep && !sweep) {
-        if (own_a) store_->drop(a, tag[b]);
-        if (own_b) store_->drop(b, tag[a]);
-        rec_a = rec_b = nullptr;
+        store_->drop(p, tag[q]);
+        if (own_q) store_->drop(q, tag[p]);
+        rec_p = rec_q = nullptr;
       }
-      const bool add = keep & ((own_a & !rec_a) | (look_b & !rec_b));
+      const bool add = keep & ((rec_p == nullptr) | (look_q & (rec_q == nullptr)));
       if (add) {
         if (h != &fresh) {  // add() may move the records
           fresh = *h;
           h = &fresh;
         }
-        if (own_a && !rec_a) store_->add(a, tag[b]);
-        if (look_b && !rec_b) store_->add(b, tag[a]);
-        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
-        rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
+        if (!rec_p) store_->add(p, tag[q]);
+        if (look_q && !rec_q) store_->add(q, tag[p]);
+        rec_p = store_->find(p, tag[q]);
+        rec_q = look_q ? store_->find(q, tag[p]) : nullptr;
       }
       if (store_->layout() != layout) cached = false;  // records moved: find them from now on
-      if (!cached || add) {
-        const FixBpmBond::Record* history = rec_a ? rec_a : rec_b;
-        slots_[slot] = history ? store_->index_of(history) : -1;
-      }
-      for (FixBpmBond::Record* rec : {rec_a, rec_b})
-        if (rec) {
-          if (&rec->history != h) rec->history = *h;
-          if (keep && sweep) {
-            rec->stamp = stamp;
-            ++stamped;
+      if (!cached || add) slots_[slot] = rec_p ? store_->index_of(rec_p) : -1;
+      // Between builds the history was updated in place, unless it is new.
+      if (sweep || h == &fresh)
+        for (FixBpmBond::Record* rec : {rec_p, rec_q})
+          if (rec) {
+            if (&rec->history != h) rec->history = *h;
+            if (keep && sweep) {
+              rec->stamp = stamp;
+              ++stamped;
+            }
           }
-        }
 
       const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
                                pf.fn * n[2] + pf.ft[2]};
