@@ -14,9 +14,9 @@
 // line of W cells (aligned in global x) that holds a covered cell is taken over whole: its
 // uncovered fluid cells are excluded from the bulk sweep too and updated here with B = 0, so no
 // cache line is read by both sweeps. Which cells take this path depends only on the global
-// coverage, not on the block decomposition. The per-cell inputs (eps and the share moments of
-// the solid velocity, solid_operator.hpp) live in compact per-pack arrays; the loads are summed
-// per particle over its shares in a fixed order, the same for any thread count.
+// coverage, not on the block decomposition. The per-cell inputs (B, or eps with LES, and the share
+// moments of the solid velocity, solid_operator.hpp) live in compact per-pack arrays; the loads are
+// summed per particle over its shares in a fixed order, the same for any thread count.
 //
 // Use:
 //   lbm::Solver<lbm::D2Q9> fluid(size, cfg);
@@ -52,14 +52,15 @@ class ImmersedBoundary {
   // 2D discs have no z velocity.
   static constexpr int m2_count = D == 2 ? 3 : 6;
   static constexpr int m2_component[6] = {0, 1, D == 2 ? 3 : 2, 3, 4, 5};
-  static constexpr int fields_single = 1 + D;  // eps, m1
+  static constexpr int fields_single = 1 + D;  // B (eps with LES), m1
   static constexpr int fields_shared = 1 + D + m2_count;
 
  public:
   using SolverType = Solver<L, T>;
 
   // Registers the IMB sweep with `solver`, which must outlive this object's use in step().
-  ImmersedBoundary(SolverType& solver, Weighting weighting) : solver_(solver) {
+  ImmersedBoundary(SolverType& solver, Weighting weighting)
+      : solver_(solver), weighting_(weighting) {
     dispatch_features(solver.config(), [&](auto features) {
       using F = decltype(features);
       if (weighting == Weighting::fraction)
@@ -117,6 +118,16 @@ class ImmersedBoundary {
     int segment;
     std::array<double, 3> arm0;
   };
+  // The solid input of a covered cell with total fraction eps: its weight B where every cell
+  // relaxes with the run's tau (computed here once per mapping), eps with LES (B needs the cell's
+  // Smagorinsky time; collide_covered computes it).
+  double solid_input(double eps) const {
+    if (solver_.config().les()) return eps;
+    const T tau = solver_.relaxation().tau;
+    if (weighting_ == Weighting::fraction) return solid_weight<Weighting::fraction>(T(eps), tau);
+    return solid_weight<Weighting::noble_torczynski>(T(eps), tau);
+  }
+
   // One particle's share of a covered cell of a pack without owner.
   struct PackShare {
     int lane;
@@ -204,7 +215,7 @@ class ImmersedBoundary {
     lane_shares_.clear();
   }
 
-  // Writes eps and the share moments of a covered cell into its lane of the open pack.
+  // Writes B (eps with LES) and the share moments of a covered cell into its lane of the open pack.
   void add_covered_cell(const CoveredCell& cc, int lane) {
     const auto& shares = coverage_.shares();
     ++covered_cells_;
@@ -221,7 +232,7 @@ class ImmersedBoundary {
       for (int k = 0; k < 6; ++k) m2[k] += w * uu[k];
       lane_shares_.push_back({lane, share.particle, {lane, 0, w, us, share.arm}});
     }
-    in[0] = T(cc.fraction);
+    in[0] = T(solid_input(cc.fraction));
     for (int d = 0; d < D; ++d) in[(1 + d) * W] = T(m1[d]);
     if (!pack.shared) return;
     const double mm[6] = {m1[0] * m1[0], m1[1] * m1[1], m1[2] * m1[2],
@@ -276,8 +287,12 @@ class ImmersedBoundary {
   void sweep() {
     const Index n_packs = static_cast<Index>(packs_.size());
     const Block<L, T>& block = solver_.block();
-    Index pull[L::Q];  // from lane 0 of a pack to lane 0 of its pull source, per population
-    for (int q = 0; q < L::Q; ++q) pull[q] = q * block.cells() - block.neighbour_offset(q);
+    // From lane 0 of a pack to lane 0 of the line its pull source of q lies in (the pull itself
+    // starts c_q,x before: in that line and the one next to it, which the pack before or after
+    // in the run shares), per population.
+    Index pull[L::Q];
+    for (int q = 0; q < L::Q; ++q)
+      pull[q] = q * block.cells() - (block.neighbour_offset(q) - L::c[q][0]);
 #pragma omp parallel if (n_packs >= min_packs_for_threads)
     {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
@@ -286,7 +301,7 @@ class ImmersedBoundary {
 #pragma omp for schedule(static)
       for (Index k = 0; k < n_packs; ++k) {
         // The packs are not contiguous in memory, so the hardware prefetcher loses the
-        // streams at every gap: fetch the sources of a later pack now.
+        // streams at every gap: fetch the source lines of a later pack now.
         if (k + prefetch_distance < n_packs) prefetch_sources(packs_[k + prefetch_distance], pull);
         if (packs_[k].shared)
           update_pack<F, Wt, true>(k, pull, p, rates);
@@ -300,10 +315,8 @@ class ImmersedBoundary {
 
   LBM_INLINE void prefetch_sources(const CoveredPack& pack, const Index* pull) const {
     const T* src = solver_.block().src_base() + pack.base;
-    for (int q = 0; q < L::Q; ++q) {
-      __builtin_prefetch(src + pull[q]);
-      __builtin_prefetch(src + pull[q] + (W - 1));
-    }
+    // A plain loop: GCC dropped the prefetches of a static_for lambda (no side effect to it).
+    for (int q = 0; q < L::Q; ++q) __builtin_prefetch(src + pull[q]);
   }
 
   template <class F, Weighting Wt, bool Shared>
@@ -315,36 +328,36 @@ class ImmersedBoundary {
     const T* __restrict src = block.src_base() + pack.base;
     const Index cells = block.cells();
     V f[Q];
-    static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(src + pull[q]); });
+    static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(src + pull[q] - L::c[q][0]); });
     const T* in = input_.data() + pack.input;
-    const V eps = simd::load<V>(in);
+    const V solid = simd::load<V>(in);
     SolidMoments<V> m;
     for (int d = 0; d < D; ++d) m.m1[d] = simd::load<V>(in + (1 + d) * W);
     if constexpr (Shared)
       for (int c = 0; c < m2_count; ++c)
         m.covariance[m2_component[c]] = simd::load<V>(in + (1 + D + c) * W);
     V out[Q], b, rho, j[3], u[3];
-    collide_covered<L, F, Wt, Shared>(f, eps, m, p, rates, out, b, rho, j, u);
+    collide_covered<L, F, Wt, Shared>(f, solid, m, p, rates, out, b, rho, j, u);
     store_lanes(block.dst_base() + pack.base, cells, out, pack.lanes);
     V g[D], b_rho;
     solid_momentum_transfer<L>(b, rho, j, u, g, b_rho);
     double* segment = segment_loads_.data() + load_fields * std::size_t(pack.segment);
     if (pack.owner >= 0)
-      owner_load(eps, g, b_rho, m.m1, pack.arm0, segment);
+      owner_load(b, g, b_rho, m.m1, pack.arm0, segment);
     else
       share_loads(k, g, b_rho, segment);
   }
 
   // The load of a pack's owner: the transfers t = g + b_rho u_s of its covered lanes summed,
   // F = -sum t, T = -sum (arm0 + lane x) x t = -(arm0 x sum t + x x sum lane t).
-  static LBM_INLINE void owner_load(const V& eps, const V* g, const V& b_rho, const V* us,
+  static LBM_INLINE void owner_load(const V& b, const V* g, const V& b_rho, const V* us,
                                     const std::array<double, 3>& arm0, double* segment) {
     V lane{};
     for (int l = 0; l < W; ++l) lane[l] = T(l);
     std::array<double, 3> sum{0, 0, 0}, lane_sum{0, 0, 0};
     for (int a = 0; a < D; ++a) {
       const V transfer = g[a] + b_rho * us[a];
-      const V covered = eps > T(0) ? transfer : V{};  // other lanes may hold garbage
+      const V covered = b > T(0) ? transfer : V{};  // other lanes may hold garbage
       sum[a] = lanes_sum(covered);
       if (a > 0) lane_sum[a] = lanes_sum(lane * covered);
     }
@@ -451,6 +464,7 @@ class ImmersedBoundary {
   static constexpr std::size_t min_segments_for_threads = 4096;
 
   SolverType& solver_;
+  Weighting weighting_;
   void (ImmersedBoundary::*sweep_)() = nullptr;
   std::vector<Particle> particles_;
   Coverage<L::D> coverage_;

@@ -47,7 +47,8 @@ struct SolidMoments {
 // BGK or TRT, Guo forcing) with the cell's own relaxation time (Smagorinsky with LES; else
 // `fixed` = cell::rates_of_tau(p.tau), computed once per sweep). `Shared`: the cell may be shared
 // by several particles (m's covariance is used). Returns B, rho, j and the equilibrium velocity
-// u in the arguments for the momentum transfer (solid_momentum_transfer).
+// u in the arguments for the momentum transfer (solid_momentum_transfer). `solid` is the cell's
+// B, precomputed from eps and the run's tau, or with LES its eps (B from the Smagorinsky time).
 //
 // Evaluated per pair (q, -q) on the parts even and odd in c_q, P = f_q + f_{-q} and
 // M = f_q - f_{-q}, with om = (1 - B) omega and om_ = (1 - B) omega_minus:
@@ -61,7 +62,7 @@ struct SolidMoments {
 //   S = (om - B) rho u u + B rho (m1 m1 + C),   V = (om_ + B) rho u + B rho m1,
 // the share mean <.> entering through the share moments m1 and C (SolidMoments).
 template <class L, class F, Weighting W, bool Shared, class V, class T>
-LBM_INLINE void collide_covered(const V* f, const V& eps, const SolidMoments<V>& m,
+LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V>& m,
                                 const Relaxation<T>& p, const cell::Rates<T>& fixed, V* out, V& b,
                                 V& rho, V* j, V* u) {
   constexpr int D = L::D;
@@ -70,8 +71,7 @@ LBM_INLINE void collide_covered(const V* f, const V& eps, const SolidMoments<V>&
   cell::velocity<F::forcing, D>(rho, j, p.force, T(1), u);
   // om, om_ and the Guo scales om (tau - 1/2), om_ (tau_ - 1/2) from the cell's rates.
   V omega, omega_minus, scale_even{}, scale_odd{};
-  auto covered_rates = [&](const auto& tau, const auto& rates) {
-    b = solid_weight<W>(eps, tau);
+  auto covered_rates = [&](const auto& rates) {
     const V fluid_weight = T(1) - b;
     omega = fluid_weight * rates.omega;
     omega_minus = fluid_weight * rates.omega_minus;
@@ -82,9 +82,11 @@ LBM_INLINE void collide_covered(const V* f, const V& eps, const SolidMoments<V>&
   };
   if constexpr (F::les) {
     const V tau = cell::smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
-    covered_rates(tau, cell::rates_of_tau<F>(tau, p));
+    b = solid_weight<W>(solid, tau);
+    covered_rates(cell::rates_of_tau<F>(tau, p));
   } else {
-    covered_rates(p.tau, fixed);
+    b = solid;
+    covered_rates(fixed);
   }
   // The weighted moments Z, S (off-diagonal entries doubled: xy, xz, yz) and V.
   const V rho_even = (omega - b) * rho, rho_odd = (omega_minus + b) * rho, rho_solid = b * rho;
