@@ -206,6 +206,7 @@ void PairBpmContact::init_style() {
                "Pair bpm/contact needs exactly one fix bpm/bond (the contact and bond store)");
   store_ = static_cast<FixBpmBond*>(modify->find_fix_style_strict("bpm/bond", 0));
   store_->set_local_damping(local_damping_);
+  slots_layout_ = 0;  // the store may be a new one
 
   const int r = neighbor->request(this);
   neighbor->requests[r]->half = 0;
