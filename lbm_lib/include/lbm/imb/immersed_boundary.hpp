@@ -52,7 +52,7 @@ class ImmersedBoundary {
   // 2D discs have no z velocity.
   static constexpr int m2_count = D == 2 ? 3 : 6;
   static constexpr int m2_component[6] = {0, 1, D == 2 ? 3 : 2, 3, 4, 5};
-  static constexpr int fields_single = 1 + D;  // B (eps with LES), m1
+  static constexpr int fields_single = 1 + D;  // B (eps with LES), m1 (B alone: translating)
   static constexpr int fields_shared = 1 + D + m2_count;
 
  public:
@@ -108,7 +108,8 @@ class ImmersedBoundary {
   // W), a bit per lane it updates, where its inputs start, whether particles share a cell, and
   // its first load segment. A pack whose covered lanes are all covered by one particle alone
   // (`owner`, through one periodic image) sums that particle's load in SIMD; its lever arm is
-  // arm0 + (lane, 0, 0). Other packs sum their shares one by one (pack_shares_).
+  // arm0 + (lane, 0, 0); if that particle does not spin (`translating`), u_s is its velocity in
+  // every lane and the pack's inputs are B alone. Other packs sum their shares one by one.
   struct CoveredPack {
     Index base;
     Index input;
@@ -116,6 +117,7 @@ class ImmersedBoundary {
     bool shared;
     int owner;  // -1: several particles or shared cells
     int segment;
+    bool translating;
     std::array<double, 3> arm0;
   };
   // The solid input of a covered cell with total fraction eps: its weight B where every cell
@@ -210,6 +212,7 @@ class ImmersedBoundary {
                       shared,
                       -1,
                       static_cast<int>(segment_particle_.size()),
+                      false,
                       {}});
     input_.resize(input_.size() + (shared ? fields_shared : fields_single) * W, T(0));
     lane_shares_.clear();
@@ -262,6 +265,11 @@ class ImmersedBoundary {
       if (one_owner) {
         pack.owner = first.particle;
         pack.arm0 = arm0;
+        // u_s = v + omega x arm is v exactly where omega = 0: m1 need not be stored (this last
+        // pack's inputs end the array).
+        pack.translating =
+            particles_[first.particle].angular_velocity == std::array<double, 3>{0, 0, 0};
+        if (pack.translating) input_.resize(pack.input + W);
         segment_particle_.push_back(first.particle);
         pack_share_end_.push_back(pack_shares_.size());
         return;
@@ -304,9 +312,11 @@ class ImmersedBoundary {
         // streams at every gap: fetch the source lines of a later pack now.
         if (k + prefetch_distance < n_packs) prefetch_sources(packs_[k + prefetch_distance], pull);
         if (packs_[k].shared)
-          update_pack<F, Wt, true>(k, pull, p, rates);
+          update_pack<F, Wt, true, false>(k, pull, p, rates);
+        else if (packs_[k].translating)
+          update_pack<F, Wt, false, true>(k, pull, p, rates);
         else
-          update_pack<F, Wt, false>(k, pull, p, rates);
+          update_pack<F, Wt, false, false>(k, pull, p, rates);
       }
       simd::store_fence();
     }
@@ -319,7 +329,7 @@ class ImmersedBoundary {
     for (int q = 0; q < L::Q; ++q) __builtin_prefetch(src + pull[q]);
   }
 
-  template <class F, Weighting Wt, bool Shared>
+  template <class F, Weighting Wt, bool Shared, bool Translating>
   LBM_INLINE void update_pack(Index k, const Index* pull, const Relaxation<T>& p,
                               const cell::Rates<T>& rates) {
     constexpr int Q = L::Q;
@@ -332,7 +342,9 @@ class ImmersedBoundary {
     const T* in = input_.data() + pack.input;
     const V solid = simd::load<V>(in);
     SolidMoments<V> m;
-    for (int d = 0; d < D; ++d) m.m1[d] = simd::load<V>(in + (1 + d) * W);
+    for (int d = 0; d < D; ++d)
+      m.m1[d] = Translating ? T(particles_[pack.owner].velocity[d]) + V{}
+                            : simd::load<V>(in + (1 + d) * W);
     if constexpr (Shared)
       for (int c = 0; c < m2_count; ++c)
         m.covariance[m2_component[c]] = simd::load<V>(in + (1 + D + c) * W);
