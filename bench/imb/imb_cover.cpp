@@ -1,6 +1,8 @@
 // Cost of the immersed moving boundary: time per step of the coupled kernel with 0%, 10% and 40%
 // of the cells covered by discs, relative to the plain kernel of the same run, and the mapping
-// time per coupling step against the number of particles. JSON lines on stdout (and appended to
+// time per coupling step against the number of particles; for the covered cases also the IMB
+// sweep's part in ns per covered cell (the step less the plain kernel's time for the cells the
+// bulk still updates). JSON lines on stdout (and appended to
 // $BPLBM_JSONL). Run: build/bench/imb/imb_cover [--steps N] [--cpu-time]
 // --cpu-time measures the process CPU time (all threads) instead of wall-clock time: the
 // A/B measure on a shared machine (run it with OMP_NUM_THREADS=1).
@@ -83,12 +85,20 @@ int main(int argc, char** argv) {
     const double step = time_per_step(fluid, steps);
     const double plain_again = time_per_step(plain, steps);  // bandwidth drifts: bracket it
     const double reference = 0.5 * (plain_step + plain_again);
+    // The IMB sweep's share of the step in absolute terms: the step less the plain kernel's
+    // time for the cells the bulk still updates, per covered cell.
+    const double swept = double(imb.swept_cells());
+    const double imb_part = step - reference * (1.0 - swept / cells);
     bplbm::JsonLine()
         .add("case", "imb_cover_" + std::to_string(percent))
         .add("lattice", "D2Q9 512^2 double")
         .add("covered_fraction", double(imb.covered_cells()) / cells)
         .add("particles", static_cast<long>(discs.size()))
         .add("time_per_step_relative_to_plain", step / reference)
+        .add("imb_swept_fraction", swept / cells)
+        .add("imb_ns_per_covered_cell",
+             imb.covered_cells() > 0 ? 1e9 * imb_part / double(imb.covered_cells()) : 0.0)
+        .add("plain_ns_per_cell", 1e9 * reference / cells)
         .add("clock", use_cpu_time ? "process CPU time" : "wall-clock")
         .add("mlups", cells / step * 1e-6)
         .add("plain_mlups", cells / reference * 1e-6)

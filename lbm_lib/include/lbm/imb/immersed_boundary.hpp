@@ -102,6 +102,9 @@ class ImmersedBoundary {
   const Coverage<L::D>& coverage() const { return coverage_; }
   // Number of covered cells this block updates.
   std::size_t covered_cells() const { return covered_cells_; }
+  // Number of cells this block's IMB sweep updates: the covered cells and the other fluid cells
+  // of their lines (the bulk kernel skips all of them).
+  std::size_t swept_cells() const { return cell_index_.size(); }
 
  private:
   // A cache line of cells this sweep updates: the block index of lane 0 (local x a multiple of
