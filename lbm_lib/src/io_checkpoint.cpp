@@ -93,7 +93,7 @@ std::uint64_t pack(const PopulationView<const T>& view, const Box& box, const Gl
   for (int k = 0; k < mpi::extent(box, 2); ++k)
     for (int j = 0; j < mpi::extent(box, 1); ++j) {
       const std::int64_t row = j * view.stride_y + k * view.stride_z;
-      const T* f = view.data + q * view.stride_q + row;
+      const T* f = view.first[q] + row;
       const std::uint8_t* flags = view.flags ? view.flags + row : nullptr;
       for (int i = 0; i < mpi::extent(box, 0); ++i, ++b) {
         buffer[b] = flags && flags[i] == view.stateless ? T(0) : f[i];
@@ -111,7 +111,7 @@ std::uint64_t unpack(const PopulationView<T>& view, const Box& box, const Global
   std::size_t b = 0;
   for (int k = 0; k < mpi::extent(box, 2); ++k)
     for (int j = 0; j < mpi::extent(box, 1); ++j) {
-      T* f = view.data + q * view.stride_q + j * view.stride_y + k * view.stride_z;
+      T* f = view.first[q] + j * view.stride_y + k * view.stride_z;
       for (int i = 0; i < mpi::extent(box, 0); ++i, ++b) {
         f[i] = buffer[b];
         sum += keyed(bits_of(buffer[b]), global(q, box, i, j, k));

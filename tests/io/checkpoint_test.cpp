@@ -59,8 +59,16 @@ struct Populations {
             bad += at(q, i, j, k) != population<T>(q, box.lo[0] + i, box.lo[1] + j, box.lo[2] + k);
     return bad;
   }
-  PopulationView<const T> read_view() const { return {data.data() + first(), sq, sy, sz}; }
-  PopulationView<T> write_view() { return {data.data() + first(), sq, sy, sz}; }
+  template <class U, class Data>
+  PopulationView<U> view(Data& values) const {
+    PopulationView<U> v;
+    for (int q = 0; q < kQ; ++q) v.first[q] = values.data() + first() + q * sq;
+    v.stride_y = sy;
+    v.stride_z = sz;
+    return v;
+  }
+  PopulationView<const T> read_view() const { return view<const T>(data); }
+  PopulationView<T> write_view() { return view<T>(data); }
 };
 
 template <typename T>

@@ -42,10 +42,16 @@ TEST(Lattice, WeightsOppositesAndSecondMoment) {
 TEST(Block, AlignedPaddedLayoutWithGhosts) {
   lbm::Block<lbm::D3Q19, double> b({64, 32, 16});
   for (int q = 0; q < 19; ++q)
-    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.src(q) + b.index(0, 0, 0)) % 64, 0u);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.data() + q * b.cells() + b.index(0, 0, 0)) % 64,
+              0u);
   EXPECT_EQ(b.index(1, 0, 0) - b.index(0, 0, 0), 1);
-  EXPECT_GE(b.index(-1, -1, -1), 0);
-  EXPECT_LT(b.index(64, 32, 16), b.cells());
+  // One ghost layer, and a second one of storage for the streamed layout.
+  EXPECT_GE(b.index(-2, -2, -2), 0);
+  EXPECT_LT(b.index(65, 33, 17), b.cells());
+  for (int q = 0; q < 19; ++q) {
+    EXPECT_GE(b.src_offset(q) + b.index(-1, -1, -1), q * b.cells());
+    EXPECT_LT(b.src_offset(q) + b.index(64, 32, 16), (q + 1) * b.cells());
+  }
   for (int a = 1; a < 3; ++a) EXPECT_NE(b.stride(a) * 8 % 128, 0) << "axis " << a;
   EXPECT_NE(b.cells() * 8 % 128, 0);
   // A 2D block has no z ghosts and refuses nz != 1.
@@ -117,40 +123,52 @@ TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
   for (int q = 0; q < 19; ++q) EXPECT_NEAR(f[q], feq[q], 1e-15);
 }
 
-// The vectorised sweep gives the same numbers as the scalar per-cell collision.
+// The vectorised sweep gives the same numbers as the scalar per-cell collision, in a local and
+// in a shift step (the in-place AA pattern, block.hpp), and leaves an excluded cell alone.
 template <class F, class T>
 void expect_kernel_matches_scalar() {
   using L = lbm::D3Q19;
   lbm::Block<L, T> b({21, 5, 4});  // ragged rows: head/tail lanes and whole lines
   std::mt19937 gen(3);
-  for (int z = -1; z <= 4; ++z)
-    for (int y = -1; y <= 5; ++y)
-      for (int x = -1; x <= 21; ++x) {
-        double f[L::Q];
-        random_cell<L>(gen, f);
-        for (int q = 0; q < L::Q; ++q) b.src(q)[b.index(x, y, z)] = T(f[q]);
-      }
-  b.flags()[b.index(7, 2, 1)] = lbm::excluded;  // split one row into two spans
-  lbm::RowSpans spans;
-  spans.build(b);
   lbm::Relaxation<T> p;
   p.tau = T(0.62);
   p.smagorinsky = T(0.12);
   p.force[2] = T(1e-5);
-  for (int q = 0; q < L::Q; ++q) b.dst(q)[b.index(7, 2, 1)] = T(-1);
-  lbm::collide_stream<L, F>(b, spans, p);
+  const lbm::Index skipped = b.index(7, 2, 1);
+  b.flags()[skipped] = lbm::excluded;  // split one row into two spans
+  lbm::RowSpans spans;
+  spans.build(b);
   const T tol = sizeof(T) == 8 ? T(1e-15) : T(2e-7);
-  for (int z = 0; z < 4; ++z)
-    for (int y = 0; y < 5; ++y)
-      for (int x = 0; x < 21; ++x) {
-        const lbm::Index i = b.index(x, y, z);
-        T f[L::Q];
-        for (int q = 0; q < L::Q; ++q) f[q] = b.src(q)[i - b.neighbour_offset(q)];
-        lbm::cell::collide<L, F>(f, p);
-        const bool skipped = x == 7 && y == 2 && z == 1;
-        for (int q = 0; q < L::Q; ++q)
-          ASSERT_NEAR(b.dst(q)[i], skipped ? T(-1) : f[q], tol) << x << " " << y << " " << z;
-      }
+  for (int step = 0; step < 2; ++step) {
+    SCOPED_TRACE(b.shift_step() ? "shift step" : "local step");
+    for (int z = -1; z <= 4; ++z)
+      for (int y = -1; y <= 5; ++y)
+        for (int x = -1; x <= 21; ++x) {
+          double f[L::Q];
+          random_cell<L>(gen, f);
+          for (int q = 0; q < L::Q; ++q) b.src(q)[b.index(x, y, z)] = T(f[q]);
+        }
+    for (int q = 0; q < L::Q; ++q) b.dst(q)[skipped] = T(-1);
+    std::vector<T> expected;
+    for (int z = 0; z < 4; ++z)
+      for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 21; ++x) {
+          const lbm::Index i = b.index(x, y, z);
+          T f[L::Q];
+          for (int q = 0; q < L::Q; ++q) f[q] = b.src(q)[i - b.neighbour_offset(q)];
+          lbm::cell::collide<L, F>(f, p);
+          for (int q = 0; q < L::Q; ++q) expected.push_back(i == skipped ? T(-1) : f[q]);
+        }
+    lbm::collide_stream<L, F>(b, spans, p);
+    std::size_t e = 0;
+    for (int z = 0; z < 4; ++z)
+      for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 21; ++x)
+          for (int q = 0; q < L::Q; ++q)
+            ASSERT_NEAR(b.dst(q)[b.index(x, y, z)], expected[e++], tol)
+                << x << " " << y << " " << z << " q " << q;
+    b.swap();
+  }
 }
 
 TEST(Kernel, VectorSweepMatchesScalarCollisionAndSkipsExcluded) {

@@ -1,7 +1,19 @@
-// A block of lattice cells: two population buffers in structure-of-arrays layout (f[q][cell],
+// A block of lattice cells: one population buffer in structure-of-arrays layout (f[q][cell],
 // x innermost, 64-byte aligned, padded strides), one ghost layer on every side (none in z for
 // 2D lattices) and a per-cell flag array. A block owns the global index range
 // [offset, offset + extent) of a global lattice, so a domain decomposition can place it.
+//
+// Streaming is in place, with the AA pattern (Bailey et al. 2009): steps alternate between a
+// local step, which reads and writes only the cell's own slots, and a shift step, which reads
+// and writes only the slots of its neighbours; every cell touches the same slots for reading
+// and writing, so one buffer serves and each step moves 2 Q sizeof(T) bytes per cell. The
+// stored state is the post-collision population S_q(x) of the last step, which sits at
+//   slot opp(q) of cell x          after a local step ("swapped" layout), and at
+//   slot q of cell x + c_q         after a shift step ("streamed" layout; also the initial one).
+// src(q) and dst(q) hide this: src(q)[i] is S_q of cell i in the current layout, dst(q)[i] the
+// slot where the coming step writes the new S_q of cell i. The streamed layout puts the state
+// of edge and ghost cells up to two cells out, so the memory holds two ghost layers; the
+// second is never a cell, only storage.
 #ifndef LBM_BLOCK_HPP
 #define LBM_BLOCK_HPP
 
@@ -98,13 +110,14 @@ class Block {
       throw std::invalid_argument("lbm::Block: a 2D lattice (" + std::string(L::name) +
                                   ") needs nz = 1, got " + std::to_string(global[2]));
     ghost_ = {1, 1, D == 3 ? 1 : 0};
-    // x = 0 starts a cache line; the ghost x = -1 ends the line before it.
+    const int margin_z = 2 * ghost_[2];  // storage layers per side (see the streamed layout)
+    // x = 0 starts a cache line; the ghosts x = -1 and -2 end the line before it.
     stride_[0] = 1;
-    stride_[1] = detail::padded_stride(line + extent_[0] + 1, line);
-    stride_[2] = detail::padded_stride(stride_[1] * (extent_[1] + 2), line);
-    origin_ = line + stride_[1] + ghost_[2] * stride_[2];
-    cells_ = detail::padded_stride(origin_ + (extent_[2] + ghost_[2]) * stride_[2], line);
-    for (auto& buffer : f_) buffer = allocate<T>(Q * cells_);
+    stride_[1] = detail::padded_stride(line + extent_[0] + 2, line);
+    stride_[2] = detail::padded_stride(stride_[1] * (extent_[1] + 4), line);
+    origin_ = line + 2 * stride_[1] + margin_z * stride_[2];
+    cells_ = detail::padded_stride(origin_ + (extent_[2] + margin_z) * stride_[2], line);
+    f_ = allocate<T>(Q * cells_);
     flags_ = allocate<std::uint8_t>(cells_);
     first_touch();
   }
@@ -137,15 +150,21 @@ class Block {
   // to the fork/join than they gain).
   bool worth_threads() const { return Index(extent_[0]) * extent_[1] * extent_[2] >= 32768; }
 
-  // Population arrays. `src` holds the post-collision state of the last step; a step reads
-  // `src`, writes `dst` and swaps them.
-  T* src(int q) { return f_[current_].get() + q * cells_; }
-  const T* src(int q) const { return f_[current_].get() + q * cells_; }
-  T* dst(int q) { return f_[1 - current_].get() + q * cells_; }
-  T* src_base() { return f_[current_].get(); }
-  const T* src_base() const { return f_[current_].get(); }
-  T* dst_base() { return f_[1 - current_].get(); }
-  void swap() { current_ = 1 - current_; }
+  // Populations. src(q)[i] is the post-collision state S_q of cell i after the last step
+  // (ghosts: what the ghost fill and boundaries put there); a step reads src, writes dst (the
+  // same memory, slot by slot in the AA pattern) and calls swap(). Writing dst(q)[i] overwrites
+  // a src slot in the footprint of cell i: only the sweep updating cell i may do it.
+  T* src(int q) { return f_.get() + src_offset(q); }
+  const T* src(int q) const { return f_.get() + src_offset(q); }
+  T* dst(int q) { return f_.get() + dst_offset(q); }
+  // Element offsets of src(q) and dst(q) from data(), for sweeps that address all Q at once.
+  Index src_offset(int q) const { return layout_offset(q, streamed_); }
+  Index dst_offset(int q) const { return layout_offset(q, !streamed_); }
+  T* data() { return f_.get(); }
+  const T* data() const { return f_.get(); }
+  // Whether the coming step is a shift step (the state is in the swapped layout).
+  bool shift_step() const { return !streamed_; }
+  void swap() { streamed_ = !streamed_; }
 
   std::uint8_t* flags() { return flags_.get(); }
   const std::uint8_t* flags() const { return flags_.get(); }
@@ -163,14 +182,17 @@ class Block {
                                                      detail::AlignedFree{bytes});
   }
 
-  // Zero both buffers and the flags row by row in the threads that will sweep them, so the
+  Index layout_offset(int q, bool streamed) const {
+    return streamed ? q * cells_ + neighbour_offset(q) : L::opp[q] * cells_;
+  }
+
+  // Zero the populations and the flags row by row in the threads that will sweep them, so the
   // pages land on their memory (first touch).
   void first_touch() {
     const Index row = stride_[1];
     const Index total = cells_;
     const Index rows = (total + row - 1) / row;
-    T* a = f_[0].get();
-    T* b = f_[1].get();
+    T* f = f_.get();
     std::uint8_t* fl = flags_.get();
 #pragma omp parallel for schedule(static) if (worth_threads())
     for (Index r = 0; r < rows; ++r) {
@@ -178,7 +200,7 @@ class Block {
       const Index end = begin + row < total ? begin + row : total;
       for (Index i = begin; i < end; ++i) fl[i] = fluid;
       for (int q = 0; q < Q; ++q)
-        for (Index i = begin; i < end; ++i) a[q * total + i] = b[q * total + i] = T(0);
+        for (Index i = begin; i < end; ++i) f[q * total + i] = T(0);
     }
   }
 
@@ -189,8 +211,8 @@ class Block {
   std::array<Index, 3> stride_{};
   Index origin_ = 0;
   Index cells_ = 0;
-  int current_ = 0;
-  std::unique_ptr<T[], detail::AlignedFree> f_[2];
+  bool streamed_ = true;
+  std::unique_ptr<T[], detail::AlignedFree> f_;
   std::unique_ptr<std::uint8_t[], detail::AlignedFree> flags_;
 };
 

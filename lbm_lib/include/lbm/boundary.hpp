@@ -1,6 +1,7 @@
-// Boundary conditions, applied from precomputed lists to the SOURCE buffer before the pull sweep:
-// each entry writes the ghost (or solid-cell) populations that a fluid cell will pull, so the
-// bulk sweep never tests a cell. Order per step: halo/periodic ghost fill (halo.hpp), then
+// Boundary conditions, applied from precomputed lists to the SOURCE populations (Block::src)
+// before the pull sweep: each entry writes the ghost (or solid-cell) populations that a fluid
+// cell will pull, so the bulk sweep never tests a cell. Order per step: halo/periodic ghost fill
+// (halo.hpp), then
 //   1. ghost cells of velocity / pressure / outflow faces (non-equilibrium extrapolation,
 //      Guo, Zheng & Shi 2002; outflow copies the inner neighbour), then
 //   2. half-way bounce-back links into walls and solid cells (Ladd 1994, moving-wall term).
@@ -174,20 +175,20 @@ class Boundaries {
         }
   }
 
-  // Writes the boundary populations into the source buffer of `block` (post-collision state;
-  // `force` is the body force density, zero without forcing).
+  // Writes the boundary populations into the source populations of `block` (post-collision
+  // state; `force` is the body force density, zero without forcing).
   void apply(Block<L, T>& block, const T* force) const {
-    T* f = block.src_base();
-    const Index cells = block.cells();
+    T* f[L::Q];
+    for (int q = 0; q < L::Q; ++q) f[q] = block.src(q);
     for (const GhostCell& c : ghost_cells_) {
       if (c.type == BoundaryType::outflow) {
-        for (int q = 0; q < L::Q; ++q) f[q * cells + c.ghost] = f[q * cells + c.reference];
+        for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = f[q][c.reference];
         continue;
       }
       // Non-equilibrium extrapolation (Guo, Zheng & Shi 2002, eq. 9):
       // f_q(ghost) = f_q^eq(rho_b, u_b) + [f_q(ref) - f_q^eq(rho_ref, u_ref)].
       T fr[L::Q], rho, j[3], u[3], eq_ref[L::Q], eq_b[L::Q];
-      for (int q = 0; q < L::Q; ++q) fr[q] = f[q * cells + c.reference];
+      for (int q = 0; q < L::Q; ++q) fr[q] = f[q][c.reference];
       cell::moments<L>(fr, rho, j);
       cell::velocity<true>(rho, j, force, T(-1), u);
       cell::equilibrium<L>(rho, u, eq_ref);
@@ -195,10 +196,9 @@ class Boundaries {
         cell::equilibrium<L>(rho, c.u, eq_b);
       else
         cell::equilibrium<L>(c.rho, u, eq_b);
-      for (int q = 0; q < L::Q; ++q) f[q * cells + c.ghost] = eq_b[q] + fr[q] - eq_ref[q];
+      for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = eq_b[q] + fr[q] - eq_ref[q];
     }
-    for (const Link& l : links_)
-      f[l.q * cells + l.ghost] = f[L::opp[l.q] * cells + l.fluid] + l.wall_term;
+    for (const Link& l : links_) f[l.q][l.ghost] = f[L::opp[l.q]][l.fluid] + l.wall_term;
   }
 
   std::size_t ghost_cell_count() const { return ghost_cells_.size(); }

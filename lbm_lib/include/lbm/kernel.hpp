@@ -1,7 +1,7 @@
 // The bulk sweep: fused pull collide-stream over the fluid spans of every row,
 //   dst_q(x) = collide( src_p(x - c_p) for all p )_q,
-// two buffers, vectorised over x, full cache lines written with non-temporal stores. Traffic is
-// one read and one write of every population per cell update: 2 Q sizeof(T) bytes.
+// in place (AA pattern, block.hpp), vectorised over x. Traffic is one read and one write of
+// every population per cell update, both to the same cache line: 2 Q sizeof(T) bytes.
 #ifndef LBM_KERNEL_HPP
 #define LBM_KERNEL_HPP
 
@@ -47,20 +47,32 @@ struct RowSpans {
   Index rows() const { return static_cast<Index>(row_begin.size()) - 1; }
 };
 
+// The x shift, in cells, of the pull and of the store of population q in a local (Shift =
+// false) or shift step.
+template <class L, bool Shift>
+constexpr int x_shift(int q) {
+  return Shift ? L::c[q][0] : 0;
+}
+
 // Updates every cell listed in `spans`: reads block.src(), writes block.dst(). Does not swap.
-// Works on packs of one cache line of cells aligned to x = 0; whole lines inside a span are
-// written with non-temporal stores, the ragged ends of a span lane by lane.
-template <class L, class F, class T>
-void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<T>& relaxation) {
+// Works on packs of one cache line of cells aligned to x = 0, in place (block.hpp): a local step
+// reads and writes the pack's own lines with aligned loads and stores; a shift step pulls each
+// population from the neighbour (simd::load_pull) and stores it into the neighbour's slot, one
+// cell along x for c_x != 0 (unaligned stores). The ragged ends of a span are written lane by
+// lane.
+template <class L, class F, class T, bool Shift>
+void collide_stream_in_place(Block<L, T>& block, const RowSpans& spans,
+                             const Relaxation<T>& relaxation) {
   constexpr int Q = L::Q;
   using V = typename simd::Pack<T>::type;
   constexpr int W = simd::Pack<T>::lanes;
   static_assert(W == Block<L, T>::line, "a pack is one cache line of cells");
-  Index offset[Q];
-  for (int q = 0; q < Q; ++q) offset[q] = block.neighbour_offset(q);
-  const T* __restrict src = block.src_base();
-  T* __restrict dst = block.dst_base();
-  const Index cells = block.cells();
+  Index read[Q], write[Q];
+  for (int q = 0; q < Q; ++q) {
+    read[q] = block.src_offset(q) - block.neighbour_offset(q) + x_shift<L, Shift>(q);
+    write[q] = block.dst_offset(q);
+  }
+  T* __restrict f = block.data();
   const int ny = block.ny();
   const Index rows = spans.rows();
 #pragma omp parallel if (block.worth_threads())
@@ -71,36 +83,45 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
 #pragma omp for schedule(static)
     for (Index r = 0; r < rows; ++r) {
       const Index row = block.index(0, static_cast<int>(r % ny), static_cast<int>(r / ny));
-      // Row start (x = 0) of every destination, and of every pull source up to its shift along
-      // x, which load_pull applies: all of them 64-byte aligned.
+      // Row start (x = 0) of every pull source up to its x shift, which load_pull applies (64-byte
+      // aligned), and of every destination (aligned in a local step).
       const T* in[Q];
       T* out[Q];
       for (int q = 0; q < Q; ++q) {
-        in[q] = src + q * cells + row - (offset[q] - L::c[q][0]);
-        out[q] = dst + q * cells + row;
+        in[q] = f + read[q] + row;
+        out[q] = f + write[q] + row;
       }
       // The packs of a span run from the one holding x0 to the one holding x1 - 1; whole packs
-      // get NT stores, the part packs at either end masked ones. One copy of the collision serves
-      // both, so that every cell sees the same instructions (floating-point contraction included)
-      // wherever the span and pack boundaries fall: results do not depend on the block
+      // get full stores, the part packs at either end masked ones. One copy of the collision
+      // serves both, so that every cell sees the same instructions (floating-point contraction
+      // included) wherever the span and pack boundaries fall: results do not depend on the block
       // decomposition.
       for (Index s = spans.row_begin[r]; s < spans.row_begin[r + 1]; ++s) {
         const int x0 = spans.spans[s].x0, x1 = spans.spans[s].x1;
         for (int x = x0 / W * W; x < x1; x += W) {
-          V f[Q];
-          static_for<0, Q>([&](auto q) { f[q] = simd::load_pull<V, L::c[q][0]>(in[q] + x); });
-          cell::collide<L, F>(f, p, rates);
+          V v[Q];
+          static_for<0, Q>(
+              [&](auto q) { v[q] = simd::load_pull<V, x_shift<L, Shift>(q)>(in[q] + x); });
+          cell::collide<L, F>(v, p, rates);
           if (x >= x0 && x + W <= x1) {
-            static_for<0, Q>([&](auto q) { simd::stream(out[q] + x, f[q]); });
+            static_for<0, Q>([&](auto q) { simd::store(out[q] + x, v[q]); });
           } else {
             const int k0 = std::max(x0 - x, 0), k1 = std::min(x1 - x, W);
-            static_for<0, Q>([&](auto q) { simd::store_lanes(out[q] + x, f[q], k0, k1); });
+            static_for<0, Q>([&](auto q) { simd::store_lanes(out[q] + x, v[q], k0, k1); });
           }
         }
       }
     }
-    simd::store_fence();
   }
+}
+
+// One collide-stream step of the cells in `spans`, local or shift as the block's layout says.
+template <class L, class F, class T>
+void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<T>& relaxation) {
+  if (block.shift_step())
+    collide_stream_in_place<L, F, T, true>(block, spans, relaxation);
+  else
+    collide_stream_in_place<L, F, T, false>(block, spans, relaxation);
 }
 
 }  // namespace lbm

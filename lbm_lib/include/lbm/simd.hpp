@@ -152,6 +152,12 @@ LBM_INLINE V load_pull(const T* p) {
   return load_once<V>(p - C);
 }
 
+// Stores a whole pack to `p` (any alignment).
+template <class V, class T>
+LBM_INLINE void store(T* p, const V& v) {
+  std::memcpy(p, &v, sizeof(V));
+}
+
 // Stores a whole pack to 64-byte aligned `p`, bypassing the caches.
 template <class V, class T>
 LBM_INLINE void stream(T* p, const V& v) {

@@ -276,8 +276,12 @@ class ImmersedBoundary {
   void sweep() {
     const Index n_packs = static_cast<Index>(packs_.size());
     const Block<L, T>& block = solver_.block();
-    Index pull[L::Q];  // from lane 0 of a pack to lane 0 of its pull source, per population
-    for (int q = 0; q < L::Q; ++q) pull[q] = q * block.cells() - block.neighbour_offset(q);
+    // From lane 0 of a pack to lane 0 of its pull source and of its destination, per population.
+    Index pull[L::Q], write[L::Q];
+    for (int q = 0; q < L::Q; ++q) {
+      pull[q] = block.src_offset(q) - block.neighbour_offset(q);
+      write[q] = block.dst_offset(q);
+    }
 #pragma omp parallel if (n_packs >= min_packs_for_threads)
     {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
@@ -289,17 +293,16 @@ class ImmersedBoundary {
         // streams at every gap: fetch the sources of a later pack now.
         if (k + prefetch_distance < n_packs) prefetch_sources(packs_[k + prefetch_distance], pull);
         if (packs_[k].shared)
-          update_pack<F, Wt, true>(k, pull, p, rates);
+          update_pack<F, Wt, true>(k, pull, write, p, rates);
         else
-          update_pack<F, Wt, false>(k, pull, p, rates);
+          update_pack<F, Wt, false>(k, pull, write, p, rates);
       }
-      simd::store_fence();
     }
     sum_loads();
   }
 
   LBM_INLINE void prefetch_sources(const CoveredPack& pack, const Index* pull) const {
-    const T* src = solver_.block().src_base() + pack.base;
+    const T* src = solver_.block().data() + pack.base;
     static_for<0, L::Q>([&](auto q) {
       __builtin_prefetch(src + pull[q]);
       __builtin_prefetch(src + pull[q] + (W - 1));
@@ -307,15 +310,14 @@ class ImmersedBoundary {
   }
 
   template <class F, Weighting Wt, bool Shared>
-  LBM_INLINE void update_pack(Index k, const Index* pull, const Relaxation<T>& p,
-                              const cell::Rates<T>& rates) {
+  LBM_INLINE void update_pack(Index k, const Index* pull, const Index* write,
+                              const Relaxation<T>& p, const cell::Rates<T>& rates) {
     constexpr int Q = L::Q;
     Block<L, T>& block = solver_.block();
     const CoveredPack& pack = packs_[k];
-    const T* __restrict src = block.src_base() + pack.base;
-    const Index cells = block.cells();
+    T* cells = block.data() + pack.base;  // read, then written in place (block.hpp)
     V f[Q];
-    static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(src + pull[q]); });
+    static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(cells + pull[q]); });
     const T* in = input_.data() + pack.input;
     const V eps = simd::load<V>(in);
     SolidMoments<V> m;
@@ -325,7 +327,7 @@ class ImmersedBoundary {
         m.covariance[m2_component[c]] = simd::load<V>(in + (1 + D + c) * W);
     V out[Q], b, rho, j[3], u[3];
     collide_covered<L, F, Wt, Shared>(f, eps, m, p, rates, out, b, rho, j, u);
-    store_lanes(block.dst_base() + pack.base, cells, out, pack.lanes);
+    store_lanes(cells, write, out, pack.lanes);
     V g[D], b_rho;
     solid_momentum_transfer<L>(b, rho, j, u, g, b_rho);
     double* segment = segment_loads_.data() + load_fields * std::size_t(pack.segment);
@@ -397,12 +399,13 @@ class ImmersedBoundary {
     }
   }
 
-  // Writes the lanes in `lanes` of a pack: whole lines with non-temporal stores, else each run
-  // of set lanes.
-  static LBM_INLINE void store_lanes(T* dst, Index cells, const V* out, std::uint32_t lanes) {
+  // Writes the lanes in `lanes` of a pack (population q to dst + write[q]): whole packs at
+  // once, else each run of set lanes.
+  static LBM_INLINE void store_lanes(T* dst, const Index* write, const V* out,
+                                     std::uint32_t lanes) {
     constexpr std::uint32_t all = W == 32 ? ~0u : (1u << W) - 1u;
     if (lanes == all) {
-      static_for<0, L::Q>([&](auto q) { simd::stream(dst + q * cells, out[q]); });
+      static_for<0, L::Q>([&](auto q) { simd::store(dst + write[q], out[q]); });
       return;
     }
     for (int k0 = 0; k0 < W;) {
@@ -412,7 +415,7 @@ class ImmersedBoundary {
       }
       int k1 = k0;
       while (k1 < W && (lanes >> k1 & 1u)) ++k1;
-      static_for<0, L::Q>([&](auto q) { simd::store_lanes(dst + q * cells, out[q], k0, k1); });
+      static_for<0, L::Q>([&](auto q) { simd::store_lanes(dst + write[q], out[q], k0, k1); });
       k0 = k1;
     }
   }

@@ -50,15 +50,15 @@ struct CheckpointHeader {
 };
 
 // The populations of a block over its owned cells: population q of owned cell (i, j, k)
-// (relative to the owned box, x innermost) is data[q * stride_q + i + j * stride_y + k * stride_z].
-// Optionally `flags` (same cell indexing, no q stride) marks cells whose populations carry no
-// state: cells with flag `stateless` (solid cells, whose populations bounce-back rewrites
-// before any fluid cell reads them) are written as 0, so the file does not depend on which
-// rank last touched them.
+// (relative to the owned box, x innermost) is first[q][i + j * stride_y + k * stride_z].
+// Optionally `flags` (same cell indexing) marks cells whose populations carry no state: cells
+// with flag `stateless` (solid cells, whose populations bounce-back rewrites before any fluid
+// cell reads them) are written as 0, so the file does not depend on which rank last touched
+// them.
 template <typename T>
 struct PopulationView {
-  T* data = nullptr;
-  std::int64_t stride_q = 0;
+  static constexpr int max_q = 27;
+  std::array<T*, max_q> first{};
   std::int64_t stride_y = 0;
   std::int64_t stride_z = 0;
   const std::uint8_t* flags = nullptr;

@@ -74,7 +74,7 @@ class DistributedSolver {
   // `units.tau` is taken from the solver's configuration.
   void checkpoint(const std::string& path, io::UnitParameters units = {}) const {
     const auto& block = solver_->block();
-    auto populations = view<const T>(block.src_base() + block.index(0, 0, 0), block);
+    auto populations = view<const T>(block);
     populations.flags = block.flags() + block.index(0, 0, 0);
     populations.stateless = solid;
     io::write_checkpoint<T>(comm_, path, decomposition_, header(time_step(), units), populations);
@@ -83,8 +83,7 @@ class DistributedSolver {
   long restore(const std::string& path, io::UnitParameters units = {}) {
     auto& block = solver_->block();
     const auto stored =
-        io::read_checkpoint<T>(comm_, path, decomposition_, header(0, units),
-                               view<T>(block.src_base() + block.index(0, 0, 0), block));
+        io::read_checkpoint<T>(comm_, path, decomposition_, header(0, units), view<T>(block));
     first_step_ = stored.step - solver_->time_step();
     return stored.step;
   }
@@ -127,9 +126,15 @@ class DistributedSolver {
     h.units = units;
     return h;
   }
-  template <class U>
-  static io::PopulationView<U> view(U* first_owned, const Block<L, T>& block) {
-    return {first_owned, block.cells(), block.stride(1), block.stride(2)};
+  // The current populations (Block::src) of the owned cells.
+  template <class U, class B>
+  static io::PopulationView<U> view(B& block) {
+    static_assert(L::Q <= io::PopulationView<U>::max_q, "a checkpoint holds up to 27 populations");
+    io::PopulationView<U> v;
+    for (int q = 0; q < L::Q; ++q) v.first[q] = block.src(q) + block.index(0, 0, 0);
+    v.stride_y = block.stride(1);
+    v.stride_z = block.stride(2);
+    return v;
   }
 
   Communicator comm_;
