@@ -61,9 +61,11 @@ class PeriodicGhostFill : public GhostFill<L, T> {
     const auto& g = block.ghost();
     const int inner = a == 0 ? 1 : 0, outer = a == 2 ? 1 : 2;  // the other axes, low first
     const Index delta = (to - from) * block.stride(a);
+#pragma omp parallel if (block.worth_threads())
     for (int q = 0; q < L::Q; ++q) {
       if (sign != 0 && L::c[q][a] != sign) continue;
       T* f = block.src(q);
+#pragma omp for collapse(2) schedule(static)
       for (int j = -g[outer]; j < n[outer] + g[outer]; ++j)
         for (int i = -g[inner]; i < n[inner] + g[inner]; ++i) {
           int p[3];

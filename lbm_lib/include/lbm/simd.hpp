@@ -122,61 +122,10 @@ LBM_INLINE V load_once(const T* p) {
   return v;
 }
 
-namespace detail {
-// Lanes [First, First + lanes) of the concatenation lo:hi (one permute with AVX-512).
-template <int First, class V, int... K>
-LBM_INLINE V lanes_of_pair(const V& lo, const V& hi, std::integer_sequence<int, K...>) {
-  return __builtin_shufflevector(lo, hi, (First + K)...);
-}
-}  // namespace detail
-
-// The pack of p[k - C], k = 0..lanes-1, for a 64-byte aligned p and C in {-1, 0, 1}: the pull
-// of a direction with c_x = C. With AVX-512 it is built from aligned loads of the line at p
-// and of the line before (C = 1) or after it (C = -1), joined by one lane permute,
-// instead of one unaligned load across two cache lines, which costs more on this hardware.
-template <class V, int C, class T>
-LBM_INLINE V load_pull(const T* p) {
-  static_assert(C >= -1 && C <= 1, "a pull shifts by at most one cell along x");
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) == 64 && C != 0) {
-    constexpr int lanes = 64 / sizeof(T);
-    const V line = load_once<V>(p);
-    const V other = load_once<V>(p - C * lanes);  // the line before (C = 1) or after (C = -1)
-    const auto k = std::make_integer_sequence<int, lanes>{};
-    if constexpr (C == 1)
-      return detail::lanes_of_pair<lanes - 1>(other, line, k);
-    else
-      return detail::lanes_of_pair<1>(line, other, k);
-  }
-#endif
-  return load_once<V>(p - C);
-}
-
 // Stores a whole pack to `p` (any alignment).
 template <class V, class T>
 LBM_INLINE void store(T* p, const V& v) {
   std::memcpy(p, &v, sizeof(V));
-}
-
-// Stores a whole pack to 64-byte aligned `p`, bypassing the caches.
-template <class V, class T>
-LBM_INLINE void stream(T* p, const V& v) {
-#if defined(__AVX512F__)
-  if constexpr (sizeof(T) == 8)
-    _mm512_stream_pd(reinterpret_cast<double*>(p), reinterpret_cast<const __m512d&>(v));
-  else
-    _mm512_stream_ps(reinterpret_cast<float*>(p), reinterpret_cast<const __m512&>(v));
-#elif defined(__AVX__)
-  for (int h = 0; h < 2; ++h) {
-    if constexpr (sizeof(T) == 8)
-      _mm256_stream_pd(reinterpret_cast<double*>(p) + 4 * h,
-                       reinterpret_cast<const __m256d*>(&v)[h]);
-    else
-      _mm256_stream_ps(reinterpret_cast<float*>(p) + 8 * h, reinterpret_cast<const __m256*>(&v)[h]);
-  }
-#else
-  std::memcpy(p, &v, sizeof(V));
-#endif
 }
 
 // Stores lanes [k0, k1) of a pack to p[k0..k1) (p: the position of lane 0).
@@ -192,13 +141,6 @@ LBM_INLINE void store_lanes(T* p, const V& v, int k0, int k1) {
   alignas(64) T lanes[sizeof(V) / sizeof(T)];
   std::memcpy(lanes, &v, sizeof(V));
   for (int k = k0; k < k1; ++k) p[k] = lanes[k];
-#endif
-}
-
-// Makes the non-temporal stores of this thread visible before a barrier.
-LBM_INLINE void store_fence() {
-#if defined(__SSE2__)
-  _mm_sfence();
 #endif
 }
 
