@@ -214,15 +214,13 @@ int FixBpmBond::intact_bonds(int i) {
   return n;
 }
 
-// The up-to-date record of atom i's k-th pair: that of the partner where the partner has the
-// lower ID and is owned here too (see Record), else i's own.
+// The up-to-date record of atom i's k-th pair: that of the partner where the partner is owned
+// here too and has the lower local index (see Record), else i's own.
 const FixBpmBond::Record& FixBpmBond::current(int i, int k) {
   const int id = partner(i, k);
-  if (id < atom->tag[i]) {
-    const int m = atom->map(id);
-    if (m >= 0 && m < atom->nlocal && atom->tag[m] == id)
-      if (const Record* lower = find(m, atom->tag[i])) return *lower;
-  }
+  const int m = atom->map(id);
+  if (m >= 0 && m < i && atom->tag[m] == id)
+    if (const Record* lower = find(m, atom->tag[i])) return *lower;
   return record(i, k);
 }
 
@@ -239,7 +237,7 @@ void FixBpmBond::global_counts(double counts[4]) {
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
     for (int k = 0; k < counts_[i]; ++k)
-      if (record(i, k).history.state == PairState::bonded && tag[i] < partner(i, k))
+      if (tag[i] < partner(i, k) && current(i, k).history.state == PairState::bonded)
         local[0] += 1.0;
   MPI_Allreduce(local, counts, 4, MPI_DOUBLE, MPI_SUM, world);
 }
@@ -259,6 +257,7 @@ void FixBpmBond::drop(int i, int id) {
 }
 
 void FixBpmBond::remove(int i, int k) {
+  ++layout_;
   const int last = --counts_[i];
   partner(i, k) = partner(i, last);
   record(i, k) = record(i, last);
@@ -274,11 +273,13 @@ void FixBpmBond::set_capacity(int capacity) {
       records[static_cast<std::size_t>(i) * capacity + k] = record(i, k);
     }
   capacity_ = capacity;
+  ++layout_;
   partners_.swap(partners);
   records_.swap(records);
 }
 
 void FixBpmBond::grow_arrays(int nmax) {
+  ++layout_;
   nmax_ = nmax;
   counts_.resize(nmax, 0);
   partners_.resize(static_cast<std::size_t>(nmax) * capacity_);
@@ -286,6 +287,7 @@ void FixBpmBond::grow_arrays(int nmax) {
 }
 
 void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
+  ++layout_;
   counts_[j] = counts_[i];
   for (int k = 0; k < counts_[i]; ++k) {
     partner(j, k) = partner(i, k);
@@ -294,6 +296,7 @@ void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
 }
 
 void FixBpmBond::set_arrays(int i) {
+  ++layout_;
   counts_[i] = 0;
 }
 
@@ -333,6 +336,7 @@ int FixBpmBond::pack_exchange(int i, double* buf) {
 int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
   const int n = static_cast<int>(buf[0]);
   if (n > capacity_) set_capacity(std::max(n, 2 * capacity_));
+  ++layout_;
   counts_[nlocal] = n;
   int m = 1;
   for (int k = 0; k < n; ++k, m += kValuesPerRecord)
@@ -538,7 +542,7 @@ void FixBpmBond::write_intact_vtk() {
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
     for (int k = 0; k < counts_[i]; ++k) {
-      if (record(i, k).history.state != PairState::bonded || tag[i] > partner(i, k)) continue;
+      if (tag[i] > partner(i, k) || current(i, k).history.state != PairState::bonded) continue;
       int j = atom->map(partner(i, k));
       if (j < 0) continue;
       j = domain->closest_image(i, j);

@@ -303,11 +303,17 @@ bpm::PairHistory PairBpmContact::make_bond(const BondCoeff& c, int tag_a, int ta
 // and b (newton off: both see the pair) compute bit-identical forces and histories, and each
 // stores them with its own atom. A break is counted by the rank that owns a.
 //
-// Where this rank owns both atoms, a's record is the pair's history and b's is a copy
-// (FixBpmBond::Record). The copy is brought up to date, and the records of pairs that left the
-// neighbor list are dropped, in a sweep: the first evaluation after a neighbor list build, when
-// the records of both atoms are found and stamped. Between builds only a's record is read and
-// written, and a pair whose history ends is dropped from both atoms at once.
+// Where this rank owns both atoms, the record of the atom with the lower local index p is the
+// pair's history and that of the other atom q a copy (FixBpmBond::Record); p is the list's
+// centre atom i (the half list holds an owned pair once, with j > i), so the histories are read
+// atom after atom in memory order. The copy is brought up to date, and the records of pairs that
+// left the neighbor list are dropped, in a sweep: the first evaluation after a neighbor list
+// build, when the records of both atoms are found and stamped. Between builds only p's record is
+// read and written, and a pair whose history ends is dropped from both atoms at once.
+//
+// Finding a record means scanning the atom's partner list; where an evaluation neither moved
+// records nor followed a list build, the next one takes the records' indices from slots_ instead
+// (the same records: the results do not depend on it).
 void PairBpmContact::compute(int eflag, int vflag) {
   if (eflag || vflag)
     ev_setup(eflag, vflag);
@@ -340,10 +346,18 @@ void PairBpmContact::compute(int eflag, int vflag) {
   const int* numneigh = list->numneigh;
   int** firstneigh = list->firstneigh;
 
+  const unsigned long layout = store_->layout();
+  bool cached = !sweep && slots_layout_ == layout;
+  if (!cached) {
+    std::size_t entries = 0;
+    for (int ii = 0; ii < inum; ++ii) entries += numneigh[ilist[ii]];
+    slots_.resize(entries);
+  }
+  std::size_t slot = 0;  // list entry
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const int* jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
+    for (int jj = 0; jj < numneigh[i]; ++jj, ++slot) {
       const int j = jlist[jj] & NEIGHMASK;
       // The branches of this loop are chosen by data (which atom has the lower ID, which is a
       // ghost) and would be mispredicted often: they are computed without branching.
@@ -360,16 +374,28 @@ void PairBpmContact::compute(int eflag, int vflag) {
       const double radsum = ra + rb;
       const double overlap = radsum - r;
 
-      FixBpmBond::Record* rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
-      // b's record is the history where a is a ghost; otherwise a copy, needed in a sweep (and
-      // where a has no record, as then b has none either).
-      const bool look_b = own_b & (sweep | !rec_a);
-      FixBpmBond::Record* rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
-      FixBpmBond::Record* known = rec_a ? rec_a : rec_b;
+      // The history is p's record (p, the lower index, is owned: ghosts come after the owned
+      // atoms). q's is a copy if q is owned, needed in a sweep (and where p has no record, as
+      // then q has none either). slots_ holds the history's index.
+      const int p = std::min(i, j), q = i ^ j ^ p;
+      const bool own_q = q < nlocal;
+      FixBpmBond::Record* rec_p;
+      if (cached) {
+        const int index = slots_[slot];
+        rec_p = index < 0 ? nullptr : store_->at(index);
+      } else {
+        rec_p = store_->find(p, tag[q]);
+      }
+      const bool look_q = own_q & (sweep | !rec_p);
+      FixBpmBond::Record* rec_q = look_q ? store_->find(q, tag[p]) : nullptr;
+      FixBpmBond::Record* known = rec_p ? rec_p : rec_q;
       const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
                             overlap > -tolerance * 0.5 * radsum &&
                             !(known && known->history.state == bpm::PairState::bonded);
-      if (!known && overlap <= 0.0 && !bond_now) continue;
+      if (!known && overlap <= 0.0 && !bond_now) {
+        if (!cached) slots_[slot] = -1;
+        continue;
+      }
 
       const double rinv = 1.0 / r;
       const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
@@ -407,28 +433,33 @@ void PairBpmContact::compute(int eflag, int vflag) {
       // drops it, otherwise it is dropped now.
       const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
       if (!keep && !sweep) {
-        if (own_a) store_->drop(a, tag[b]);
-        if (own_b) store_->drop(b, tag[a]);
-        rec_a = rec_b = nullptr;
+        store_->drop(p, tag[q]);
+        if (own_q) store_->drop(q, tag[p]);
+        rec_p = rec_q = nullptr;
       }
-      if (keep & ((own_a & !rec_a) | (look_b & !rec_b))) {
+      const bool add = keep & ((rec_p == nullptr) | (look_q & (rec_q == nullptr)));
+      if (add) {
         if (h != &fresh) {  // add() may move the records
           fresh = *h;
           h = &fresh;
         }
-        if (own_a && !rec_a) store_->add(a, tag[b]);
-        if (look_b && !rec_b) store_->add(b, tag[a]);
-        rec_a = own_a ? store_->find(a, tag[b]) : nullptr;
-        rec_b = look_b ? store_->find(b, tag[a]) : nullptr;
+        if (!rec_p) store_->add(p, tag[q]);
+        if (look_q && !rec_q) store_->add(q, tag[p]);
+        rec_p = store_->find(p, tag[q]);
+        rec_q = look_q ? store_->find(q, tag[p]) : nullptr;
       }
-      for (FixBpmBond::Record* rec : {rec_a, rec_b})
-        if (rec) {
-          if (&rec->history != h) rec->history = *h;
-          if (keep && sweep) {
-            rec->stamp = stamp;
-            ++stamped;
+      if (store_->layout() != layout) cached = false;  // records moved: find them from now on
+      if (!cached || add) slots_[slot] = rec_p ? store_->index_of(rec_p) : -1;
+      // Between builds the history was updated in place, unless it is new.
+      if (sweep || h == &fresh)
+        for (FixBpmBond::Record* rec : {rec_p, rec_q})
+          if (rec) {
+            if (&rec->history != h) rec->history = *h;
+            if (keep && sweep) {
+              rec->stamp = stamp;
+              ++stamped;
+            }
           }
-        }
 
       const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
                                pf.fn * n[2] + pf.ft[2]};
@@ -455,5 +486,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
     }
   }
   if (sweep) store_->remove_unseen(stamp, stamped);
+  // The indices found are valid if no record moved since the first was taken.
+  slots_layout_ = store_->layout() == layout ? layout : 0;
   if (bonding) store_->bonds_made();
 }
