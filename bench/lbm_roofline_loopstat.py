@@ -4,7 +4,7 @@
     bench/lbm_roofline_loopstat.py build/bench/lbm_roofline [filter]
 
 For each collide_stream<L, Features<...>, T> OpenMP body (GCC naming) it takes the innermost
-loop that holds the non-temporal stores (one pack of cells per iteration) and prints its
+loop that holds the per-pack prefetches (prefetchw; one pack of cells per iteration) and prints its
 instruction count, vector instructions, stack stores of vector registers (spills), other stack
 accesses, divisions, square roots and population loads (vector loads from the lattice arrays).
 A count, not a timing: it repeats exactly on a loaded machine. Needs objdump and nm.
@@ -32,7 +32,7 @@ def hot_loop(binary, start, size):
         if not jump or int(jump.group(1), 16) >= address:
             continue
         body = [x for a, x in insns if int(jump.group(1), 16) <= a <= address]
-        if any("vmovnt" in x for x in body) and (best is None or len(body) < len(best)):
+        if any("prefetchw" in x for x in body) and (best is None or len(body) < len(best)):
             best = body
     return best
 
