@@ -4,6 +4,7 @@
 #ifndef LBM_HALO_HPP
 #define LBM_HALO_HPP
 
+#include <algorithm>
 #include <array>
 
 #include "lbm/block.hpp"
@@ -61,20 +62,25 @@ class PeriodicGhostFill : public GhostFill<L, T> {
     const auto& g = block.ghost();
     const int inner = a == 0 ? 1 : 0, outer = a == 2 ? 1 : 2;  // the other axes, low first
     const Index delta = (to - from) * block.stride(a);
+    const Index inner_stride = block.stride(inner), outer_stride = block.stride(outer);
+    int first[3];
+    first[a] = from;
+    first[inner] = -g[inner];
+    first[outer] = -g[outer];
+    const Index start = block.index(first[0], first[1], first[2]);
+    const int count = n[inner] + 2 * g[inner];
 #pragma omp parallel if (block.worth_threads())
     for (int q = 0; q < L::Q; ++q) {
       if (sign != 0 && L::c[q][a] != sign) continue;
-      T* f = block.src(q);
-#pragma omp for collapse(2) schedule(static)
-      for (int j = -g[outer]; j < n[outer] + g[outer]; ++j)
-        for (int i = -g[inner]; i < n[inner] + g[inner]; ++i) {
-          int p[3];
-          p[a] = from;
-          p[inner] = i;
-          p[outer] = j;
-          const Index s = block.index(p[0], p[1], p[2]);
-          f[s + delta] = f[s];
-        }
+      T* f = block.src(q) + start;
+#pragma omp for schedule(static)
+      for (int j = 0; j < n[outer] + 2 * g[outer]; ++j) {
+        T* line = f + j * outer_stride;
+        if (inner == 0)  // a contiguous run along x
+          std::copy(line, line + count, line + delta);
+        else
+          for (int i = 0; i < count; ++i) line[i * inner_stride + delta] = line[i * inner_stride];
+      }
     }
   }
 
