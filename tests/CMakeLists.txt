@@ -46,9 +46,15 @@ endfunction()
 add_executable(compare_numbers tools/compare_numbers.cpp)
 target_link_libraries(compare_numbers PRIVATE bplbm_flags)
 
-# Each component owns a subdirectory with its own CMakeLists.txt.
+# Each component owns a subdirectory with its own CMakeLists.txt. Those that run the bplbm
+# executable (LIGGGHTS styles) are left out of a build without LIGGGHTS.
+set(BPLBM_LIGGGHTS_TEST_SUBDIRS bpm fix liggghts)
 file(GLOB BPLBM_TEST_SUBDIRS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(list_file ${BPLBM_TEST_SUBDIRS})
   get_filename_component(sub ${list_file} DIRECTORY)
+  get_filename_component(sub_name ${sub} NAME)
+  if(NOT BPLBM_WITH_LIGGGHTS AND sub_name IN_LIST BPLBM_LIGGGHTS_TEST_SUBDIRS)
+    continue()
+  endif()
   add_subdirectory(${sub})
 endforeach()
