@@ -8,8 +8,10 @@
 //    timed by its CPU time (a shared machine's time-sharing does not count), more by wall.
 // 2. LBM: full time steps of a periodic box (ghost fill + fused collide-stream), D2Q9 1024^2
 //    and D3Q19 128^3, double and float, BGK / TRT with LES and forcing on or off, on 1 thread
-//    (and the BGK cases on all threads). Roofline = best probe bandwidth at the same thread
-//    count / (2 Q sizeof(real)) bytes per update, the least traffic of any propagation scheme.
+//    (and the BGK cases on all threads), and the D3Q19 double BGK sweep alone on a
+//    cache-resident block (`_cached`: the core's own limit). Roofline = best probe bandwidth at the
+//    same thread count / (2 Q sizeof(real)) bytes per update, the least traffic of any propagation
+//    scheme.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -188,8 +190,15 @@ class LatticeBench {
  public:
   using Kernel = void (*)(lbm::Block<L, T>&, const lbm::RowSpans&, const lbm::Relaxation<T>&);
 
-  LatticeBench(const lbm::Extent& n, const char* real, bool only_bgk)
-      : n_(n), real_(real), block_(n), fill_({true, true, true}, lbm::GhostPopulations::crossing) {
+  // `suffix` ends the case keys; `ghost_fill` = false times the collide-stream sweep alone.
+  LatticeBench(const lbm::Extent& n, const char* real, bool only_bgk, const char* suffix = "",
+               bool ghost_fill = true)
+      : n_(n),
+        real_(real),
+        suffix_(suffix),
+        ghost_fill_(ghost_fill),
+        block_(n),
+        fill_({true, true, true}, lbm::GhostPopulations::crossing) {
     spans_.build(block_);
     for (const Variant& v : variants) {
       if (only_bgk && std::strcmp(v.name, "bgk") != 0) continue;
@@ -237,7 +246,8 @@ class LatticeBench {
     const double roofline = bw.best_gbs * 1e9 / bytes / 1e6;
     const double bgk = cases_.front().best_mlups;
     for (const Case& k : cases_) {
-      std::string key = std::string("roofline_") + L::name + "_" + real_ + "_" + k.variant->name;
+      std::string key =
+          std::string("roofline_") + L::name + "_" + real_ + "_" + k.variant->name + suffix_;
       if (threads > 1) key += "_threads";
       bplbm::JsonLine()
           .add("case", key)
@@ -266,13 +276,15 @@ class LatticeBench {
   };
 
   void step(const Case& k) {
-    fill_.fill(block_);
+    if (ghost_fill_) fill_.fill(block_);
     k.kernel(block_, spans_, k.relaxation);
     block_.swap();
   }
 
   lbm::Extent n_;
   const char* real_;
+  const char* suffix_;
+  bool ghost_fill_;
   lbm::Block<L, T> block_;
   lbm::PeriodicGhostFill<L, T> fill_;
   lbm::RowSpans spans_;
@@ -314,12 +326,17 @@ int main(int argc, char** argv) {
     LatticeBench<lbm::D2Q9, float> d2_float({1024, 1024, 1}, "float", only_bgk);
     LatticeBench<lbm::D3Q19, double> d3_double({128, 128, 128}, "double", only_bgk);
     LatticeBench<lbm::D3Q19, float> d3_float({128, 128, 128}, "float", only_bgk);
+    // The D3Q19 BGK sweep alone on a block that stays in the caches (128 x 16 x 16, 5 MB):
+    // what the core can do at any bandwidth. Below 0.8 of the DRAM roofline, no change of the
+    // memory traffic alone reaches the target.
+    LatticeBench<lbm::D3Q19, double> d3_cached({128, 16, 16}, "double", true, "_cached", false);
     for (int r = 0; r < rounds; ++r) {
       probe.round(probe_repetitions, timer);
       d2_double.round(seconds, timer);
       d2_float.round(seconds, timer);
       d3_double.round(seconds, timer);
       d3_float.round(seconds, timer);
+      if (t == 1) d3_cached.round(seconds, timer);
     }
     probe.round(probe_repetitions, timer);
     const Bandwidth bw = probe.emit(t, timer);
@@ -327,6 +344,7 @@ int main(int argc, char** argv) {
     d2_float.emit(t, bw, timer);
     d3_double.emit(t, bw, timer);
     d3_float.emit(t, bw, timer);
+    if (t == 1) d3_cached.emit(t, bw, timer);
   }
   return 0;
 }
