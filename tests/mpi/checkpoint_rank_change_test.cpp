@@ -1,5 +1,7 @@
 // A checkpoint written on 2 ranks restarts on 1 rank and on all ranks of this run (4 under
-// the registered test) and continues bitwise identically to the uninterrupted 2-rank run.
+// the registered test) and continues bitwise identically to the uninterrupted 2-rank run;
+// also after an odd number of steps, where the writer's populations are in the other in-place
+// (AA) layout than those of the fresh solver that reads them.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -27,14 +29,16 @@ void on_first_ranks(int ranks, const std::function<void(const Communicator&)>& w
   world.barrier();
 }
 
+// Checkpoints after `split` steps (default: half of the case's steps).
 template <class L>
-void expect_identical_continuation(const std::string& name) {
+void expect_identical_continuation(const std::string& name, long split = -1) {
   const bplbm::Stopwatch clock;
   const Communicator world;
   const bplbm::FlowCase c = bplbm::flow_case(name);
-  const long half = c.steps / 2;
+  const long half = split >= 0 ? split : c.steps / 2;
   const int writers = std::min(2, world.size());
-  const std::string stem = "rank_change_" + name + "_np" + std::to_string(world.size());
+  const std::string stem =
+      "rank_change_" + name + "_at_" + std::to_string(half) + "_np" + std::to_string(world.size());
   const std::string restart = stem + "_written_on_" + std::to_string(writers) + ".ckpt";
   const std::string reference = stem + "_uninterrupted.ckpt";
 
@@ -62,12 +66,14 @@ void expect_identical_continuation(const std::string& name) {
     EXPECT_TRUE(bplbm::report_absolute("checkpoint_rank_change",
                                        "max_abs_population_difference_" + name + "_" +
                                            std::to_string(writers) + "_to_" +
-                                           std::to_string(ranks) + "_ranks",
+                                           std::to_string(ranks) + "_ranks" +
+                                           (split >= 0 ? "_at_step_" + std::to_string(half) : ""),
                                        difference, 0.0, 0.0, clock.seconds(),
                                        bplbm::JsonLine()
                                            .add("source", "uninterrupted run on the writing ranks")
                                            .add("lattice", L::name)
-                                           .add("steps", int(c.steps))));
+                                           .add("steps", int(c.steps))
+                                           .add("checkpoint_step", int(half))));
   }
 }
 
@@ -76,6 +82,11 @@ TEST(CheckpointRankChange, ChannelWithCylinder2D) {
 }
 TEST(CheckpointRankChange, ChannelWithSphere3D) {
   expect_identical_continuation<lbm::D3Q19>("channel_3d");
+}
+TEST(CheckpointRankChange, AfterAnOddNumberOfSteps) {
+  const long odd = bplbm::flow_case("channel_2d").steps / 2 + 1;
+  ASSERT_EQ(odd % 2, 1);
+  expect_identical_continuation<lbm::D2Q9>("channel_2d", odd);
 }
 
 }  // namespace
