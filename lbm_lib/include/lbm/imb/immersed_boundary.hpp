@@ -341,9 +341,9 @@ class ImmersedBoundary {
     constexpr int Q = L::Q;
     Block<L, T>& block = solver_.block();
     const CoveredPack& pack = packs_[k];
-    T* cells = block.data() + pack.base;  // read, then written in place (block.hpp)
+    T* slots = block.data() + pack.base;  // read, then written in place (block.hpp)
     V f[Q];
-    static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(cells + pull[q]); });
+    static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(slots + pull[q]); });
     const T* in = input_.data() + pack.input;
     const V solid = simd::load<V>(in);
     SolidMoments<V> m;
@@ -355,7 +355,7 @@ class ImmersedBoundary {
         m.covariance[m2_component[c]] = simd::load<V>(in + (1 + D + c) * W);
     V out[Q], b, rho, j[3], u[3];
     collide_covered<L, F, Wt, Shared>(f, solid, m, p, rates, out, b, rho, j, u);
-    store_lanes(cells, write, out, pack.lanes);
+    store_lanes(slots, write, out, pack.lanes);
     V g[D], b_rho;
     solid_momentum_transfer<L>(b, rho, j, u, g, b_rho);
     double* segment = segment_loads_.data() + load_fields * std::size_t(pack.segment);
