@@ -3,7 +3,8 @@
 
     bench/lbm_roofline_loopstat.py build/bench/lbm_roofline [filter]
 
-For each collide_stream<L, Features<...>, T> OpenMP body (GCC naming) it takes the innermost
+For each collide_stream<L, Features<...>, T> sweep body (the lambda that parallel_region runs, or
+an OpenMP outlined body, GCC naming) it takes the innermost
 loop that holds the per-pack prefetches (prefetchw; one pack of cells per iteration) and prints its
 instruction count, vector instructions, stack stores of vector registers (spills), other stack
 accesses, divisions, square roots and population loads (vector loads from the lattice arrays).
@@ -45,7 +46,8 @@ def main():
     rows = []
     for line in symbols.splitlines():
         m = FEATURES.search(line)
-        if not m or "_omp_fn" not in line or wanted not in line:
+        body_symbol = "_omp_fn" in line or line.endswith("{lambda()#1}::operator()() const")
+        if not m or not body_symbol or wanted not in line:
             continue
         address, size = line.split()[:2]
         body = hot_loop(binary, int(address, 16), int(size, 16))

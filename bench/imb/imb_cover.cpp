@@ -2,16 +2,25 @@
 // of the cells covered by discs, relative to the plain kernel of the same run, and the mapping
 // time per coupling step against the number of particles; for the covered cases also the IMB
 // sweep's part in ns per covered cell (the step less the plain kernel's time for the cells the
-// bulk still updates). JSON lines on stdout (and appended to
-// $BPLBM_JSONL). Run: build/bench/imb/imb_cover [--steps N] [--cpu-time]
-// --cpu-time measures the process CPU time (all threads) instead of wall-clock time: the
-// A/B measure on a shared machine (run it with OMP_NUM_THREADS=1).
+// bulk still updates). The machine is shared and its bandwidth drifts: the coupled and the plain
+// solver run in pairs of rounds in ABBA order (plain, coupled, coupled, plain), each pair gives
+// one ratio, and the result is the median over the pairs (with the extremes). JSON lines on
+// stdout (and appended to $BPLBM_JSONL).
+// Run: build/bench/imb/imb_cover [--quick] [--pairs N] [--steps N] [--cpu-time]
+// --steps: steps per round; --cpu-time measures the process CPU time (all threads) instead of
+// wall-clock time (with OMP_NUM_THREADS=1: the A/B measure on a loaded machine).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "json_line.hpp"
 #include "lbm/imb/immersed_boundary.hpp"
@@ -23,6 +32,14 @@ constexpr double pi = 3.14159265358979323846;
 constexpr int n = 512;
 
 bool use_cpu_time = false;
+
+int threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
 
 // Seconds on the chosen clock (wall-clock or process CPU time).
 double now() {
@@ -53,55 +70,89 @@ std::vector<lbm::imb::Particle> disc_grid(double cover, double radius = 8.0) {
   return discs;
 }
 
-// Seconds per step of `steps` steps after a warm-up.
+// Seconds per step of `steps` steps.
 template <class S>
 double time_per_step(S& fluid, int steps) {
-  fluid.run(20);
   const double t0 = now();
   fluid.run(steps);
   return (now() - t0) / steps;
 }
 
+// Ratios of time per step, coupled over plain, of `pairs` ABBA pairs of `steps`-step rounds,
+// sorted, and the mean plain time per step.
+struct Comparison {
+  std::vector<double> ratios;
+  double plain_step = 0;
+  double median() const { return ratios[ratios.size() / 2]; }
+};
+
+template <class S>
+Comparison compare(S& plain, S& coupled, int pairs, int steps) {
+  plain.run(20);  // warm-up: first touch and caches
+  coupled.run(20);
+  Comparison c;
+  for (int k = 0; k < pairs; ++k) {
+    const double a0 = time_per_step(plain, steps);
+    const double b = time_per_step(coupled, steps) + time_per_step(coupled, steps);
+    const double a1 = time_per_step(plain, steps);
+    c.ratios.push_back(b / (a0 + a1));
+    c.plain_step += 0.5 * (a0 + a1) / pairs;
+  }
+  std::sort(c.ratios.begin(), c.ratios.end());
+  return c;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 200;
+  int steps = 200, pairs = 7;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--steps") == 0 && a + 1 < argc) steps = std::atoi(argv[++a]);
+    if (std::strcmp(argv[a], "--pairs") == 0 && a + 1 < argc) pairs = std::atoi(argv[++a]);
     if (std::strcmp(argv[a], "--cpu-time") == 0) use_cpu_time = true;
+    if (std::strcmp(argv[a], "--quick") == 0) pairs = 3;
+  }
+  if (steps < 1 || pairs < 1) {
+    std::fprintf(stderr, "imb_cover: --steps and --pairs must be >= 1\n");
+    return 1;
   }
   lbm::FluidConfig cfg;
   cfg.tau = 0.8;
   cfg.guard_interval = 0;
 
   lbm::Solver<lbm::D2Q9> plain({n, n, 1}, cfg);
-  const double plain_step = time_per_step(plain, steps);
   const double cells = double(n) * n;
+  double plain_step = 0;
   for (int percent : {0, 10, 40}) {
     lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
     lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
     const auto discs = disc_grid(percent / 100.0);
     imb.set_particles(discs);
-    const double step = time_per_step(fluid, steps);
-    const double plain_again = time_per_step(plain, steps);  // bandwidth drifts: bracket it
-    const double reference = 0.5 * (plain_step + plain_again);
+    const Comparison c = compare(plain, fluid, pairs, steps);
+    plain_step = c.plain_step;
+    const double ratio = c.median();
     // The IMB sweep's share of the step in absolute terms: the step less the plain kernel's
     // time for the cells the bulk still updates, per covered cell.
     const double swept = double(imb.swept_cells());
-    const double imb_part = step - reference * (1.0 - swept / cells);
+    const double imb_part = c.plain_step * (ratio - (1.0 - swept / cells));
     bplbm::JsonLine()
         .add("case", "imb_cover_" + std::to_string(percent))
         .add("lattice", "D2Q9 512^2 double")
         .add("covered_fraction", double(imb.covered_cells()) / cells)
         .add("particles", static_cast<long>(discs.size()))
-        .add("time_per_step_relative_to_plain", step / reference)
+        .add("time_per_step_relative_to_plain", ratio)
+        .add("ratio_min", c.ratios.front())
+        .add("ratio_max", c.ratios.back())
+        .add("pairs", pairs)
+        .add("steps_per_round", steps)
         .add("imb_swept_fraction", swept / cells)
         .add("imb_ns_per_covered_cell",
              imb.covered_cells() > 0 ? 1e9 * imb_part / double(imb.covered_cells()) : 0.0)
-        .add("plain_ns_per_cell", 1e9 * reference / cells)
+        .add("plain_ns_per_cell", 1e9 * c.plain_step / cells)
         .add("clock", use_cpu_time ? "process CPU time" : "wall-clock")
-        .add("mlups", cells / step * 1e-6)
-        .add("plain_mlups", cells / reference * 1e-6)
+        .add("threads", threads())
+        .add("mlups", cells / (ratio * c.plain_step) * 1e-6)
+        .add("plain_mlups", cells / c.plain_step * 1e-6)
         .add("target", percent == 0 ? "1.0" : (percent == 40 ? "<= 1.6" : "-"))
         .emit();
   }

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "lbm/block.hpp"
+#include "lbm/parallel.hpp"
 
 namespace lbm {
 
@@ -69,19 +70,20 @@ class PeriodicGhostFill : public GhostFill<L, T> {
     first[outer] = -g[outer];
     const Index start = block.index(first[0], first[1], first[2]);
     const int count = n[inner] + 2 * g[inner];
-#pragma omp parallel if (block.worth_threads())
-    for (int q = 0; q < L::Q; ++q) {
-      if (sign != 0 && L::c[q][a] != sign) continue;
-      T* f = block.src(q) + start;
+    parallel_region(block.worth_threads(), [&] {
+      for (int q = 0; q < L::Q; ++q) {
+        if (sign != 0 && L::c[q][a] != sign) continue;
+        T* f = block.src(q) + start;
 #pragma omp for schedule(static)
-      for (int j = 0; j < n[outer] + 2 * g[outer]; ++j) {
-        T* line = f + j * outer_stride;
-        if (inner == 0)  // a contiguous run along x
-          std::copy(line, line + count, line + delta);
-        else
-          for (int i = 0; i < count; ++i) line[i * inner_stride + delta] = line[i * inner_stride];
+        for (int j = 0; j < n[outer] + 2 * g[outer]; ++j) {
+          T* line = f + j * outer_stride;
+          if (inner == 0)  // a contiguous run along x
+            std::copy(line, line + count, line + delta);
+          else
+            for (int i = 0; i < count; ++i) line[i * inner_stride + delta] = line[i * inner_stride];
+        }
       }
-    }
+    });
   }
 
  private:

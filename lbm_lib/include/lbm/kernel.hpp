@@ -11,6 +11,7 @@
 
 #include "lbm/block.hpp"
 #include "lbm/collision.hpp"
+#include "lbm/parallel.hpp"
 #include "lbm/simd.hpp"
 
 namespace lbm {
@@ -72,8 +73,7 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
   T* __restrict f = block.data();
   const int ny = block.ny();
   const Index rows = spans.rows();
-#pragma omp parallel if (block.worth_threads())
-  {
+  parallel_region(block.worth_threads(), [&] {
     // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
     const Relaxation<T> p = relaxation;
     const cell::Rates<T> rates = cell::rates_of_tau<F>(p.tau, p);
@@ -110,7 +110,7 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
         }
       }
     }
-  }
+  });
 }
 
 }  // namespace lbm

@@ -36,6 +36,7 @@
 #include "lbm/imb/coverage.hpp"
 #include "lbm/imb/particle.hpp"
 #include "lbm/imb/solid_operator.hpp"
+#include "lbm/parallel.hpp"
 #include "lbm/simd.hpp"
 #include "lbm/solver.hpp"
 
@@ -307,8 +308,7 @@ class ImmersedBoundary {
       write[q] = block.dst_offset(q);
       pull_line[q] = pull[q] + (block.shift_step() ? L::c[q][0] : 0);
     }
-#pragma omp parallel if (n_packs >= min_packs_for_threads)
-    {
+    parallel_region(n_packs >= min_packs_for_threads, [&] {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
       const Relaxation<T> p = solver_.relaxation();
       const cell::Rates<T> rates = cell::rates_of_tau<F>(p.tau, p);
@@ -325,7 +325,7 @@ class ImmersedBoundary {
         else
           update_pack<F, Wt, false, false>(k, pull, write, p, rates);
       }
-    }
+    });
     sum_loads();
   }
 
@@ -451,20 +451,22 @@ class ImmersedBoundary {
   // Each particle's load: its segments summed in increasing order.
   void sum_loads() {
     const int n = static_cast<int>(particles_.size());
-#pragma omp parallel for schedule(static) if (particle_segments_.size() >= min_segments_for_threads)
-    for (int p = 0; p < n; ++p) {
-      std::array<double, 3> force{0, 0, 0}, torque{0, 0, 0};
-      for (std::size_t s = segment_begin_[p]; s < segment_begin_[p + 1]; ++s) {
-        const double* segment = segment_loads_.data() + load_fields * particle_segments_[s];
-        for (int a = 0; a < D; ++a) force[a] += segment[a];
-        if constexpr (D == 2)
-          torque[2] += segment[2];
-        else
-          for (int a = 0; a < 3; ++a) torque[a] += segment[3 + a];
+    parallel_region(particle_segments_.size() >= min_segments_for_threads, [&] {
+#pragma omp for schedule(static)
+      for (int p = 0; p < n; ++p) {
+        std::array<double, 3> force{0, 0, 0}, torque{0, 0, 0};
+        for (std::size_t s = segment_begin_[p]; s < segment_begin_[p + 1]; ++s) {
+          const double* segment = segment_loads_.data() + load_fields * particle_segments_[s];
+          for (int a = 0; a < D; ++a) force[a] += segment[a];
+          if constexpr (D == 2)
+            torque[2] += segment[2];
+          else
+            for (int a = 0; a < 3; ++a) torque[a] += segment[3 + a];
+        }
+        loads_[p].force = force;
+        loads_[p].torque = torque;
       }
-      loads_[p].force = force;
-      loads_[p].torque = torque;
-    }
+    });
   }
 
   static std::array<double, 3> cross(const std::array<double, 3>& a,
