@@ -1,5 +1,6 @@
 // Cost of the immersed moving boundary: time per step of the coupled kernel with 0%, 10% and 40%
-// of the cells covered by discs, relative to the plain kernel of the same run, and the mapping
+// of the cells covered by discs (the square grid of r = 8 discs whose covered cells come closest
+// to that fraction), relative to the plain kernel of the same run, and the mapping
 // time per coupling step against the number of particles; for the covered cases also the IMB
 // sweep's part in ns per covered cell (the step less the plain kernel's time for the cells the
 // bulk still updates). The machine is shared and its bandwidth drifts: the coupled and the plain
@@ -51,12 +52,10 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Discs of radius 8 on a square grid whose spacing gives the covered fraction `cover`.
-std::vector<lbm::imb::Particle> disc_grid(double cover, double radius = 8.0) {
+// per_row^2 discs of `radius` on a square grid that fits the periodic lattice.
+std::vector<lbm::imb::Particle> disc_grid(int per_row, double radius) {
   std::vector<lbm::imb::Particle> discs;
-  if (cover <= 0) return discs;
-  const double spacing = radius * std::sqrt(pi / cover);
-  const int per_row = static_cast<int>(n / spacing);
+  const double spacing = double(n) / per_row;
   long id = 0;
   for (int j = 0; j < per_row; ++j)
     for (int i = 0; i < per_row; ++i) {
@@ -68,6 +67,25 @@ std::vector<lbm::imb::Particle> disc_grid(double cover, double radius = 8.0) {
       discs.push_back(p);
     }
   return discs;
+}
+
+// The grid of discs of radius 8 whose covered cells (any solid fraction > 0, the cells the IMB
+// updates) come closest to the fraction `cover` of the lattice, mapped into `imb`.
+template <class Imb>
+std::vector<lbm::imb::Particle> map_covering(Imb& imb, double cover, double radius = 8.0) {
+  std::vector<lbm::imb::Particle> best;
+  double best_error = cover;  // no discs
+  for (int per_row = 1; 2 * radius * per_row <= n; ++per_row) {
+    auto discs = disc_grid(per_row, radius);
+    imb.set_particles(discs);
+    const double error = std::fabs(double(imb.covered_cells()) / (double(n) * n) - cover);
+    if (error < best_error) {
+      best_error = error;
+      best = std::move(discs);
+    }
+  }
+  imb.set_particles(best);
+  return best;
 }
 
 // Seconds per step of `steps` steps.
@@ -126,8 +144,7 @@ int main(int argc, char** argv) {
   for (int percent : {0, 10, 40}) {
     lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
     lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
-    const auto discs = disc_grid(percent / 100.0);
-    imb.set_particles(discs);
+    const auto discs = map_covering(imb, percent / 100.0);
     const Comparison c = compare(plain, fluid, pairs, steps);
     plain_step = c.plain_step;
     const double ratio = c.median();
@@ -160,7 +177,8 @@ int main(int argc, char** argv) {
   for (double cover : {0.01, 0.04, 0.16, 0.4}) {
     lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
     lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
-    auto discs = disc_grid(cover, 4.0);
+    const double radius = 4.0;  // per_row from the discs' area fraction
+    auto discs = disc_grid(static_cast<int>(n / (radius * std::sqrt(pi / cover))), radius);
     const int repeats = 20;
     const double t0 = now();
     for (int r = 0; r < repeats; ++r) {
