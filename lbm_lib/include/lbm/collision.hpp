@@ -73,12 +73,26 @@ LBM_INLINE void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
   if constexpr (D == 2) u[2] = V{};
 }
 
-// Second-order equilibrium (Qian, d'Humieres & Lallemand 1992),
-//   f_q^eq = w_q rho (1 + c.u/cs2 + (c.u)^2/(2 cs2^2) - u.u/(2 cs2)),
-// as its parts even and odd in c_q: even = w rho (1 - u.u/(2 cs2) + (c.u)^2/(2 cs2^2)),
-// odd = w rho c.u/cs2, so f_q^eq = even + odd and f_opp(q)^eq = even - odd.
-// `base` = 1 - u.u/(2 cs2), shared by all directions (equilibrium_base).
-// The rest direction (c = 0) has no odd part: odd = 0.
+// Second-order equilibrium (Qian, d'Humieres & Lallemand 1992) in moment form,
+//   f_q^eq = w_q (Z + c_q c_q : S / (2 cs2^2) + c_q . V / cs2),
+// Z = rho (1 - u.u / (2 cs2)), S = rho u u, V = rho u for the equilibrium of one velocity u; it
+// is linear in (Z, S, V), so a weighted sum of equilibria is the equilibrium of the weighted
+// moments (the IMB, solid_operator.hpp). Returned as its parts even and odd in c_q from the
+// contractions ccs = c_q c_q : S and cv = c_q . V: f_q^eq = even + odd, f_opp(q)^eq = even - odd;
+// the rest direction (c = 0) has no odd part: odd = 0.
+template <class L, int q, class V, class T = simd::scalar_t<V>>
+LBM_INLINE void equilibrium_of_moments(const V& z, const V& ccs, const V& cv, V& even, V& odd) {
+  constexpr double inv_cs2 = 1.0 / L::cs2;
+  if constexpr (L::opp[q] == q) {
+    even = T(L::w[q]) * z;
+    odd = V{};
+  } else {
+    even = T(L::w[q]) * z + T(L::w[q] * 0.5 * inv_cs2 * inv_cs2) * ccs;
+    odd = T(L::w[q] * inv_cs2) * cv;
+  }
+}
+
+// `base` = 1 - u.u/(2 cs2), shared by all directions (Z = rho base).
 template <class L, class V, class T = simd::scalar_t<V>>
 LBM_INLINE V equilibrium_base(const V* u) {
   V uu = u[0] * u[0] + u[1] * u[1];
@@ -86,18 +100,12 @@ LBM_INLINE V equilibrium_base(const V* u) {
   return T(1) - uu * T(0.5 / L::cs2);
 }
 
-template <class L, int q, class V, class T = simd::scalar_t<V>>
+// The equilibrium of density rho and velocity u: c_q c_q : rho u u = (c_q . u) (c_q . rho u).
+template <class L, int q, class V>
 LBM_INLINE void equilibrium_parts(const V& rho, const V* u, const V& base, V& even, V& odd) {
-  constexpr double inv_cs2 = 1.0 / L::cs2;
-  const V w_rho = T(L::w[q]) * rho;
-  if constexpr (L::opp[q] == q) {
-    even = w_rho * base;
-    odd = V{};
-  } else {
-    const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
-    even = w_rho * (base + T(0.5 * inv_cs2 * inv_cs2) * cu * cu);
-    odd = w_rho * (T(inv_cs2) * cu);
-  }
+  const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
+  const V cv = rho * cu;
+  equilibrium_of_moments<L, q>(rho * base, cv * cu, cv, even, odd);
 }
 
 template <class L, class V>

@@ -54,10 +54,9 @@ struct SolidMoments {
 // M = f_q - f_{-q}, with om = (1 - B) omega and om_ = (1 - B) omega_minus:
 //   even: (1 - om) P / 2 + (om - B) f_q^eq,even(rho, u) + B <f_q^eq,even(rho, u_s)> + om G_even
 //   odd:  (1 - om_ - 2B) M / 2 + (om_ + B) f_q^eq,odd(rho, u) + B f_q^eq,odd(rho, m1) + om_ G_odd
-// (G: the Guo source times tau - 1/2 per part, as in relax). The second-order equilibrium
-// (Qian, d'Humieres & Lallemand 1992) is linear in its moments: even part w_q (Z + c_q c_q : S /
-// (2 cs2^2)) with Z = rho (1 - u.u / (2 cs2)), S = rho u u; odd part w_q c_q . V / cs2 with
-// V = rho u. So the weighted sums above are one equilibrium of the weighted moments
+// (G: the Guo source times tau - 1/2 per part, as in relax). The equilibrium is linear in its
+// moments (Z, S, V) (cell::equilibrium_of_moments), so the weighted sums above are one
+// equilibrium of the weighted moments
 //   Z = (om - B) rho (1 - u.u / (2 cs2)) + B rho (1 - (m1.m1 + tr C) / (2 cs2)),
 //   S = (om - B) rho u u + B rho (m1 m1 + C),   V = (om_ + B) rho u + B rho m1,
 // the share mean <.> entering through the share moments m1 and C (SolidMoments).
@@ -131,7 +130,8 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
       add_multiple<cx * cy>(ccs, s[3]);
       add_multiple<cx * cz>(ccs, s[4]);
       add_multiple<cy * cz>(ccs, s[5]);
-      V even = T(L::w[q]) * z + T(L::w[q] * 0.5 * inv_cs2 * inv_cs2) * ccs;
+      V even, odd;
+      cell::equilibrium_of_moments<L, q>(z, ccs, dot<cx, cy, cz>(v), even, odd);
       V source_even{}, source_odd{};
       if constexpr (F::forcing) {
         cell::guo_source<L, q>(u, p.force, uf, scale_even, scale_odd, source_even, source_odd);
@@ -141,7 +141,7 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
         out[q] = keep_even * f[q] + even;
       } else {
         even += half_keep_even * (f[q] + f[o]);
-        V odd = T(L::w[q] * inv_cs2) * dot<cx, cy, cz>(v) + half_keep_odd * (f[q] - f[o]);
+        odd += half_keep_odd * (f[q] - f[o]);
         if constexpr (F::forcing) odd += source_odd;
         out[q] = even + odd;
         out[o] = even - odd;
