@@ -371,13 +371,18 @@ class ImmersedBoundary {
                                     const std::array<double, 3>& arm0, double* segment) {
     V lane{};
     for (int l = 0; l < W; ++l) lane[l] = T(l);
-    std::array<double, 3> sum{0, 0, 0}, lane_sum{0, 0, 0};
+    // The packs to reduce: t_x, t_y (t_z), lane t_y (lane t_z).
+    V parts[2 * D - 1];
     for (int a = 0; a < D; ++a) {
       const V transfer = g[a] + b_rho * us[a];
-      const V covered = b > T(0) ? transfer : V{};  // other lanes may hold garbage
-      sum[a] = lanes_sum(covered);
-      if (a > 0) lane_sum[a] = lanes_sum(lane * covered);
+      parts[a] = b > T(0) ? transfer : V{};  // other lanes may hold garbage
+      if (a > 0) parts[D + a - 1] = lane * parts[a];
     }
+    double sums[2 * D - 1];
+    lanes_sums<2 * D - 1>(parts, sums);
+    std::array<double, 3> sum{0, 0, 0}, lane_sum{0, 0, 0};
+    for (int a = 0; a < D; ++a) sum[a] = sums[a];
+    for (int a = 1; a < D; ++a) lane_sum[a] = sums[D + a - 1];
     const std::array<double, 3> moment = cross(arm0, sum);
     for (int a = 0; a < D; ++a) segment[a] = -sum[a];
     if constexpr (D == 2) {
@@ -396,6 +401,32 @@ class ImmersedBoundary {
     for (int width = W / 2; width >= 1; width /= 2)
       for (int l = 0; l < width; ++l) x[l] += x[l + width];
     return double(x[0]);
+  }
+
+  // lanes_sum of N packs, the same additions, four packs at a time for packs of 8 lanes: the
+  // halving steps of four packs share their shuffles (interleaved halves, then quarters, then
+  // neighbours).
+  template <int N>
+  static LBM_INLINE void lanes_sums(const V* v, double* sums) {
+    int k = 0;
+    if constexpr (W == 8) {
+      using Index8 = std::int64_t __attribute__((vector_size(8 * sizeof(std::int64_t))));
+      for (; N - k >= 3; k += 4) {  // a missing fourth pack is zero
+        const V a = v[k], b = v[k + 1], c = v[k + 2], d = k + 3 < N ? v[k + 3] : V{};
+        const V ab = __builtin_shuffle(a, b, Index8{0, 1, 2, 3, 8, 9, 10, 11}) +
+                     __builtin_shuffle(a, b, Index8{4, 5, 6, 7, 12, 13, 14, 15});
+        const V cd = __builtin_shuffle(c, d, Index8{0, 1, 2, 3, 8, 9, 10, 11}) +
+                     __builtin_shuffle(c, d, Index8{4, 5, 6, 7, 12, 13, 14, 15});
+        const V acbd = __builtin_shuffle(ab, cd, Index8{0, 1, 8, 9, 4, 5, 12, 13}) +
+                       __builtin_shuffle(ab, cd, Index8{2, 3, 10, 11, 6, 7, 14, 15});
+        const V r = __builtin_shuffle(acbd, Index8{0, 0, 2, 2, 4, 4, 6, 6}) +
+                    __builtin_shuffle(acbd, Index8{1, 1, 3, 3, 5, 5, 7, 7});
+        const int order[4] = {0, 2, 1, 3};  // r holds a, c, b, d in lanes 0, 2, 4, 6
+        for (int m = 0; m < 4; ++m)
+          if (k + order[m] < N) sums[k + order[m]] = double(r[2 * m]);
+      }
+    }
+    for (; k < N; ++k) sums[k] = lanes_sum(v[k]);
   }
 
   // The loads of a pack without owner, share by share: t = w_n (g + b_rho u_s,n),
