@@ -302,53 +302,64 @@ class ImmersedBoundary {
     // From lane 0 of a pack to lane 0 of its pull source and of its destination, and to lane 0
     // of the line its pull source lies in (a shift step pulls from c_q,x before that line: in it
     // and the one next to it, which the pack before or after in the run shares), per population.
-    Index pull[L::Q], write[L::Q], pull_line[L::Q];
-    for (int q = 0; q < L::Q; ++q) {
-      pull[q] = block.src_offset(q) - block.neighbour_offset(q);
-      write[q] = block.dst_offset(q);
-      pull_line[q] = pull[q] + (block.shift_step() ? L::c[q][0] : 0);
-    }
     parallel_region(n_packs >= min_packs_for_threads, [&] {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
+      Index pull[L::Q], write[L::Q], pull_line[L::Q];
+      for (int q = 0; q < L::Q; ++q) {
+        pull[q] = block.src_offset(q) - block.neighbour_offset(q);
+        write[q] = block.dst_offset(q);
+        pull_line[q] = pull[q] + (block.shift_step() ? L::c[q][0] : 0);
+      }
       const Relaxation<T> p = solver_.relaxation();
       const cell::Rates<T> rates = cell::rates_of_tau<F>(p.tau, p);
+      const SweepView view{solver_.block().data(), packs_.data(), input_.data(),
+                           segment_loads_.data(), particles_.data()};
+      const Index n = n_packs;
 #pragma omp for schedule(static)
-      for (Index k = 0; k < n_packs; ++k) {
+      for (Index k = 0; k < n; ++k) {
         // The packs are not contiguous in memory, so the hardware prefetcher loses the
         // streams at every gap: fetch the source lines of a later pack now.
-        if (k + prefetch_distance < n_packs)
-          prefetch_sources(packs_[k + prefetch_distance], pull_line);
-        if (packs_[k].shared)
-          update_pack<F, Wt, true, false>(k, pull, write, p, rates);
-        else if (packs_[k].translating)
-          update_pack<F, Wt, false, true>(k, pull, write, p, rates);
+        if (k + prefetch_distance < n)
+          prefetch_sources(view.data + view.packs[k + prefetch_distance].base, pull_line);
+        if (view.packs[k].shared)
+          update_pack<F, Wt, true, false>(k, view, pull, write, p, rates);
+        else if (view.packs[k].translating)
+          update_pack<F, Wt, false, true>(k, view, pull, write, p, rates);
         else
-          update_pack<F, Wt, false, false>(k, pull, write, p, rates);
+          update_pack<F, Wt, false, false>(k, view, pull, write, p, rates);
       }
     });
     sum_loads();
   }
 
-  LBM_INLINE void prefetch_sources(const CoveredPack& pack, const Index* pull_line) const {
-    const T* src = solver_.block().data() + pack.base;
+  // The arrays a sweep reads and writes, taken once per thread: the compiler cannot tell that
+  // the lattice stores leave this object's members alone, and reloaded them per pack.
+  struct SweepView {
+    T* data;  // the block's populations
+    const CoveredPack* packs;
+    const T* input;
+    double* segments;
+    const Particle* particles;
+  };
+
+  static LBM_INLINE void prefetch_sources(const T* src, const Index* pull_line) {
     // A plain loop: GCC dropped the prefetches of a static_for lambda (no side effect to it).
     for (int q = 0; q < L::Q; ++q) __builtin_prefetch(src + pull_line[q]);
   }
 
   template <class F, Weighting Wt, bool Shared, bool Translating>
-  LBM_INLINE void update_pack(Index k, const Index* pull, const Index* write,
+  LBM_INLINE void update_pack(Index k, const SweepView& view, const Index* pull, const Index* write,
                               const Relaxation<T>& p, const cell::Rates<T>& rates) {
     constexpr int Q = L::Q;
-    Block<L, T>& block = solver_.block();
-    const CoveredPack& pack = packs_[k];
-    T* slots = block.data() + pack.base;  // read, then written in place (block.hpp)
+    const CoveredPack& pack = view.packs[k];
+    T* slots = view.data + pack.base;  // read, then written in place (block.hpp)
     V f[Q];
     static_for<0, Q>([&](auto q) { f[q] = simd::load_once<V>(slots + pull[q]); });
-    const T* in = input_.data() + pack.input;
+    const T* in = view.input + pack.input;
     const V solid = simd::load<V>(in);
     SolidMoments<V> m;
     for (int d = 0; d < D; ++d)
-      m.m1[d] = Translating ? T(particles_[pack.owner].velocity[d]) + V{}
+      m.m1[d] = Translating ? T(view.particles[pack.owner].velocity[d]) + V{}
                             : simd::load<V>(in + (1 + d) * W);
     if constexpr (Shared)
       for (int c = 0; c < m2_count; ++c)
@@ -358,7 +369,7 @@ class ImmersedBoundary {
     store_lanes(slots, write, out, pack.lanes);
     V g[D], b_rho;
     solid_momentum_transfer<L>(b, rho, j, u, g, b_rho);
-    double* segment = segment_loads_.data() + load_fields * std::size_t(pack.segment);
+    double* segment = view.segments + load_fields * std::size_t(pack.segment);
     if (pack.owner >= 0)
       owner_load(b, g, b_rho, m.m1, pack.arm0, segment);
     else
