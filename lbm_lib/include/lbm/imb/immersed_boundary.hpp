@@ -299,11 +299,12 @@ class ImmersedBoundary {
   void sweep() {
     const Index n_packs = static_cast<Index>(packs_.size());
     const Block<L, T>& block = solver_.block();
-    // From lane 0 of a pack to lane 0 of its pull source and of its destination, and to lane 0
-    // of the line its pull source lies in (a shift step pulls from c_q,x before that line: in it
-    // and the one next to it, which the pack before or after in the run shares), per population.
     parallel_region(n_packs >= min_packs_for_threads, [&] {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
+      // From lane 0 of a pack to lane 0 of its pull source and of its destination, and to lane
+      // 0 of the line its pull source lies in (a shift step pulls from c_q,x before that line:
+      // in it and the one next to it, which the pack before or after in the run shares), per
+      // population.
       Index pull[L::Q], write[L::Q], pull_line[L::Q];
       for (int q = 0; q < L::Q; ++q) {
         pull[q] = block.src_offset(q) - block.neighbour_offset(q);
