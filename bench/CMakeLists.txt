@@ -1,5 +1,5 @@
 # Benchmarks (not tests). lbm_roofline: bandwidth probe + LBM kernel, JSON lines on stdout
-# (and appended to $BPLBM_JSONL). Run: build/bench/lbm_roofline [--quick] [--threads N]
+# (and appended to $BPLBM_JSONL). Run: build/bench/lbm_roofline [--quick] [--threads N] [--probe-mib N]
 add_executable(lbm_roofline lbm_roofline.cpp)
 target_include_directories(lbm_roofline PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(lbm_roofline PRIVATE lbm bplbm_flags)

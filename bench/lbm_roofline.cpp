@@ -1,9 +1,13 @@
 // Memory-bandwidth probe and LBM kernel benchmark, one run, one JSON line per case.
 //
-//   lbm_roofline [--quick] [--threads N]
+//   lbm_roofline [--quick] [--threads N] [--probe-mib N]
 //
 // 1. Probe (STREAM-like, bytes counted as in STREAM): copy, triad, triad with non-temporal
 //    stores, in-place update; on 1 thread and on all threads; best of several repetitions.
+//    Arrays of 512 MiB each (`--probe-mib`): the probe must measure memory, not the last-level
+//    cache. Here the in-place update reads 16 and 32 MiB arrays at 95-110 and ~71 GB/s, 64 and
+//    128 MiB ones still ~20% faster than 256 or 512 MiB ones (BENCHMARKS.md), so a smaller
+//    probe inflates the roofline of a lattice that does not fit in the caches.
 //    Probe and cases run in interleaved rounds; each reports its best round. One thread is
 //    timed by its CPU time (a shared machine's time-sharing does not count), more by wall.
 // 2. LBM: full time steps of a periodic box (ghost fill + fused collide-stream), D2Q9 1024^2
@@ -116,7 +120,7 @@ struct Bandwidth {
 // Best bandwidth per probe kernel over all calls (the probe runs between benchmark rounds).
 class BandwidthProbe {
  public:
-  explicit BandwidthProbe(bool quick) : n_(quick ? (1L << 23) : (1L << 24)) {
+  explicit BandwidthProbe(long mib) : n_(mib << 17) {
     a_ = alloc();
     b_ = alloc();
     c_ = alloc();
@@ -296,9 +300,16 @@ class LatticeBench {
 int main(int argc, char** argv) {
   bool quick = false;
   int all = max_threads();
+  long probe_mib = 512;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
+    } else if (std::strcmp(argv[i], "--probe-mib") == 0 && i + 1 < argc) {
+      probe_mib = std::atol(argv[++i]);
+      if (probe_mib < 1 || probe_mib > 8192) {
+        std::fprintf(stderr, "lbm_roofline: --probe-mib %s must be in [1, 8192]\n", argv[i]);
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
       all = std::atoi(argv[++i]);
       if (all < 1) {
@@ -306,7 +317,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else {
-      std::fprintf(stderr, "usage: lbm_roofline [--quick] [--threads N]\n");
+      std::fprintf(stderr, "usage: lbm_roofline [--quick] [--threads N] [--probe-mib N]\n");
       return 2;
     }
   }
@@ -321,7 +332,7 @@ int main(int argc, char** argv) {
     set_threads(t);
     const Timer timer{t == 1};
     const bool only_bgk = t > 1;  // threaded runs: scaling of the plain kernel only
-    BandwidthProbe probe(quick);
+    BandwidthProbe probe(probe_mib);
     LatticeBench<lbm::D2Q9, double> d2_double({1024, 1024, 1}, "double", only_bgk);
     LatticeBench<lbm::D2Q9, float> d2_float({1024, 1024, 1}, "float", only_bgk);
     LatticeBench<lbm::D3Q19, double> d3_double({128, 128, 128}, "double", only_bgk);
