@@ -52,9 +52,11 @@ Reference reference_step(const lbm::Solver<L>& fluid, const std::vector<double>&
     double rho, j[3], u[3];
     lbm::cell::moments<L>(f, rho, j);
     lbm::cell::velocity<F::forcing>(rho, j, p.force, 1.0, u);
+    double m[3];
+    lbm::cell::momentum<F::forcing>(j, p.force, 1.0, m);
     double omega = 1.0 / p.tau;
     if constexpr (F::les)
-      omega = 1.0 / lbm::cell::smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
+      omega = 1.0 / lbm::cell::smagorinsky_tau<L>(f, rho, m, p.tau, p.smagorinsky);
     lbm::cell::relax<L, F>(out, rho, u, omega, p);
     if (covered[cell] >= 0) {
       const auto& cc = coverage.cells()[covered[cell]];

@@ -114,7 +114,8 @@ TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
   const double u[3] = {0.05, -0.02, 0.01};
   double feq[19];
   lbm::cell::equilibrium<lbm::D3Q19>(1.02, u, feq);
-  EXPECT_DOUBLE_EQ(lbm::cell::smagorinsky_tau<lbm::D3Q19>(feq, 1.02, u, 0.6, 0.17), 0.6);
+  const double m[3] = {1.02 * u[0], 1.02 * u[1], 1.02 * u[2]};
+  EXPECT_DOUBLE_EQ(lbm::cell::smagorinsky_tau<lbm::D3Q19>(feq, 1.02, m, 0.6, 0.17), 0.6);
   double f[19];
   for (int q = 0; q < 19; ++q) f[q] = feq[q];
   lbm::Relaxation<double> p;

@@ -58,19 +58,26 @@ LBM_INLINE void moments(const V* f, V& rho, V* j) {
   j[2] = L::D == 3 ? jz[0] + jz[1] : V{};
 }
 
-// Velocity from density and momentum with the Guo half-force shift, u = (j + s F/2) / rho
+// The momentum that defines the velocity, m = rho u = j + s F/2, with the Guo half-force shift
 // (Guo, Zheng & Shi 2002, eq. 19): s = +1 for pre-collision populations, s = -1 for
-// post-collision ones (the collision adds F to j). For a 2D lattice (D = 2) u[2] = 0.
+// post-collision ones (the collision adds F to j). For a 2D lattice (D = 2) m[2] = 0.
+template <bool Forcing, int D = 3, class V, class T>
+LBM_INLINE void momentum(const V* j, const T* force, T s, V* m) {
+  for (int a = 0; a < D; ++a) {
+    if constexpr (Forcing)
+      m[a] = j[a] + s * T(0.5) * force[a];
+    else
+      m[a] = j[a];
+  }
+  if constexpr (D == 2) m[2] = V{};
+}
+
+// Velocity u = m / rho from density and momentum (momentum() above).
 template <bool Forcing, int D = 3, class V, class T>
 LBM_INLINE void velocity(const V& rho, const V* j, const T* force, T s, V* u) {
   const V inv_rho = T(1) / rho;
-  for (int a = 0; a < D; ++a) {
-    if constexpr (Forcing)
-      u[a] = (j[a] + s * T(0.5) * force[a]) * inv_rho;
-    else
-      u[a] = j[a] * inv_rho;
-  }
-  if constexpr (D == 2) u[2] = V{};
+  momentum<Forcing, D>(j, force, s, u);
+  for (int a = 0; a < D; ++a) u[a] *= inv_rho;
 }
 
 // Second-order equilibrium (Qian, d'Humieres & Lallemand 1992) in moment form,
@@ -125,10 +132,12 @@ LBM_INLINE void equilibrium(const V& rho, const V* u, V* feq) {
 // Smagorinsky effective relaxation time from the non-equilibrium momentum flux,
 // tau_eff = (tau0 + sqrt(tau0^2 + 18 sqrt(2) Cs^2 |Pi_neq| / rho)) / 2 (Hou, Sterling, Chen &
 // Doolen 1996, eq. 14), with Pi_neq = sum_q c_q c_q f_q - (rho cs2 I + rho u u), which equals
-// sum_q c_q c_q (f_q - f_q^eq) for the second-order equilibrium.
+// sum_q c_q c_q (f_q - f_q^eq) for the second-order equilibrium. Takes the momentum m = rho u
+// (momentum()) and forms rho Pi_neq = rho sum_q c_q c_q f_q - cs2 rho^2 I - m m, so that the
+// square roots do not wait for the division 1/rho: |Pi_neq| / rho = |rho Pi_neq| / rho^2.
 // In 2D the z components (zz, xz, yz) vanish and are left out.
 template <class L, class V, class T>
-LBM_INLINE V smagorinsky_tau(const V* f, const V& rho, const V* u, T tau0, T cs) {
+LBM_INLINE V smagorinsky_tau(const V* f, const V& rho, const V* m, T tau0, T cs) {
   const V e = empty_sum<V>();
   V pi[6] = {e, e, e, e, e, e};  // xx yy zz xy xz yz
   static_for<1, L::Q>([&](auto q) {
@@ -143,23 +152,25 @@ LBM_INLINE V smagorinsky_tau(const V* f, const V& rho, const V* u, T tau0, T cs)
       add_multiple<L::c[q][1] * L::c[q][2]>(pi[5], pair);
     }
   });
-  const V p = T(L::cs2) * rho;
-  pi[0] -= p + rho * u[0] * u[0];
-  pi[1] -= p + rho * u[1] * u[1];
-  pi[3] -= rho * u[0] * u[1];
+  const V p = T(L::cs2) * rho * rho;  // rho times the equilibrium pressure
+  for (V& component : pi) component *= rho;
+  pi[0] -= p + m[0] * m[0];
+  pi[1] -= p + m[1] * m[1];
+  pi[3] -= m[0] * m[1];
   V diagonal = pi[0] * pi[0] + pi[1] * pi[1], off_diagonal = pi[3] * pi[3];
   if constexpr (L::D == 3) {
-    pi[2] -= p + rho * u[2] * u[2];
-    pi[4] -= rho * u[0] * u[2];
-    pi[5] -= rho * u[1] * u[2];
+    pi[2] -= p + m[2] * m[2];
+    pi[4] -= m[0] * m[2];
+    pi[5] -= m[1] * m[2];
     diagonal += pi[2] * pi[2];
     off_diagonal += pi[4] * pi[4];
     off_diagonal += pi[5] * pi[5];
   }
-  const V norm = simd::sqrt(diagonal + T(2) * off_diagonal);
+  const V norm = simd::sqrt(diagonal + T(2) * off_diagonal);  // |rho Pi_neq|
   const T c = T(18) * T(1.4142135623730951) * cs * cs;
   // times 1/rho, not / rho: the same 1/rho as in velocity(), so one division serves both
-  return T(0.5) * (tau0 + simd::sqrt(tau0 * tau0 + c * norm * (T(1) / rho)));
+  const V inv_rho = T(1) / rho;
+  return T(0.5) * (tau0 + simd::sqrt(tau0 * tau0 + c * norm * (inv_rho * inv_rho)));
 }
 
 // TRT antisymmetric rate from the symmetric one and the magic parameter,
@@ -178,7 +189,9 @@ struct Rates {
 };
 
 // Rates from the relaxation time tau (viscous, or Smagorinsky-corrected): for TRT
-// tau- - 1/2 = Lambda / (tau - 1/2) (Ginzburg et al. 2008, eq. 11).
+// tau- - 1/2 = Lambda / (tau - 1/2) (Ginzburg et al. 2008, eq. 11), so
+// omega- = 1 / tau- = (tau - 1/2) / (Lambda + (tau - 1/2) / 2): divisions side by side, none
+// waiting for another (with LES they are per pack, on the path to every store).
 template <class F, class R, class T>
 LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
   Rates<R> r;
@@ -186,7 +199,7 @@ LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
   r.shift_even = tau - T(0.5);
   if constexpr (F::model == CollisionModel::trt) {
     r.shift_odd = p.magic / r.shift_even;
-    r.omega_minus = T(1) / (r.shift_odd + T(0.5));
+    r.omega_minus = r.shift_even / (p.magic + T(0.5) * r.shift_even);
   } else {
     r.omega_minus = r.omega;
     r.shift_odd = r.shift_even;
@@ -282,10 +295,12 @@ LBM_INLINE void collide(V* f, const Relaxation<T>& p, const Rates<T>& fixed) {
   V rho, j[3], u[3];
   moments<L>(f, rho, j);
   velocity<F::forcing, L::D>(rho, j, p.force, T(1), u);
-  if constexpr (F::les)
-    relax<L, F>(f, rho, u, rates_of_tau<F>(smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky), p),
+  if constexpr (F::les) {
+    V m[3];
+    momentum<F::forcing, L::D>(j, p.force, T(1), m);
+    relax<L, F>(f, rho, u, rates_of_tau<F>(smagorinsky_tau<L>(f, rho, m, p.tau, p.smagorinsky), p),
                 p);
-  else
+  } else
     relax<L, F>(f, rho, u, fixed, p);
 }
 

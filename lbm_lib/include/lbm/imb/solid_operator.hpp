@@ -80,7 +80,9 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
     }
   };
   if constexpr (F::les) {
-    const V tau = cell::smagorinsky_tau<L>(f, rho, u, p.tau, p.smagorinsky);
+    V m[3];
+    cell::momentum<F::forcing, D>(j, p.force, T(1), m);
+    const V tau = cell::smagorinsky_tau<L>(f, rho, m, p.tau, p.smagorinsky);
     b = solid_weight<W>(solid, tau);
     covered_rates(cell::rates_of_tau<F>(tau, p));
   } else {
