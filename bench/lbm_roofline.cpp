@@ -8,8 +8,10 @@
 //    cache. Here the in-place update reads 16 and 32 MiB arrays at 95-110 and ~71 GB/s, 64 and
 //    128 MiB ones still ~20% faster than 256 or 512 MiB ones (BENCHMARKS.md), so a smaller
 //    probe inflates the roofline of a lattice that does not fit in the caches.
-//    Probe and cases run in interleaved rounds; each reports its best round. One thread is
-//    timed by its CPU time (a shared machine's time-sharing does not count), more by wall.
+//    Probe and cases run in interleaved rounds (12; 4 with --quick), the cases forwards and
+//    backwards in turn. `mlups` and the probe are the best round; `cost_vs_bgk` the median of
+//    the per-round ratios to BGK (with cost_min / cost_max). One thread is timed by its CPU
+//    time (a shared machine's time-sharing does not count), more by wall.
 // 2. LBM: full time steps of a periodic box (ghost fill + fused collide-stream), D2Q9 1024^2
 //    and D3Q19 128^3, double and float, BGK / TRT with LES and forcing on or off, on 1 thread
 //    (and the BGK cases on all threads), and the D3Q19 double BGK sweep alone on a
@@ -211,7 +213,7 @@ class LatticeBench {
       c.collision = v.model;
       c.smagorinsky = v.les ? 0.1 : 0.0;
       if (v.forcing) c.force = {1e-6, 0, 0};
-      Case k{&v, nullptr, {}, 0};
+      Case k{&v, nullptr, {}, {}};
       lbm::dispatch_features(c,
                              [&](auto f) { k.kernel = &lbm::collide_stream<L, decltype(f), T>; });
       k.relaxation.tau = T(c.tau);
@@ -230,9 +232,11 @@ class LatticeBench {
         }
   }
 
-  // Times every variant once for about `seconds` each; keeps the best rate per variant.
-  void round(double seconds, const Timer& timer) {
-    for (Case& k : cases_) {
+  // Times every variant once for about `seconds` each, in the order of `variants` or, when
+  // `reverse`, backwards (rounds alternate, so drift during a round cancels in the ratios).
+  void round(double seconds, const Timer& timer, bool reverse) {
+    for (std::size_t c = 0; c < cases_.size(); ++c) {
+      Case& k = cases_[reverse ? cases_.size() - 1 - c : c];
       step(k);  // warm-up
       long steps = 0;
       const double t0 = timer.now();
@@ -241,28 +245,40 @@ class LatticeBench {
         ++steps;
       } while (timer.now() - t0 < seconds);
       const double cells = double(n_[0]) * n_[1] * n_[2];
-      k.best_mlups = std::max(k.best_mlups, cells * steps / (timer.now() - t0) / 1e6);
+      k.mlups.push_back(cells * steps / (timer.now() - t0) / 1e6);
     }
   }
 
+  // mlups: the best round (against the best probe: both near the machine's quiet speed);
+  // cost_vs_bgk: the median over rounds of the round's BGK rate over the variant's, with the
+  // smallest and largest ratio (a slow spell of the shared machine moves both of one round).
   void emit(int threads, const Bandwidth& bw, const Timer& timer) const {
     const double bytes = 2.0 * L::Q * sizeof(T);
     const double roofline = bw.best_gbs * 1e9 / bytes / 1e6;
-    const double bgk = cases_.front().best_mlups;
+    const std::vector<double>& bgk = cases_.front().mlups;
     for (const Case& k : cases_) {
       std::string key =
           std::string("roofline_") + L::name + "_" + real_ + "_" + k.variant->name + suffix_;
       if (threads > 1) key += "_threads";
+      std::vector<double> costs;
+      for (std::size_t r = 0; r < k.mlups.size(); ++r) costs.push_back(bgk[r] / k.mlups[r] - 1);
+      std::sort(costs.begin(), costs.end());
+      const std::size_t m = costs.size();
+      const double median = m % 2 ? costs[m / 2] : 0.5 * (costs[m / 2 - 1] + costs[m / 2]);
+      const double best = *std::max_element(k.mlups.begin(), k.mlups.end());
       bplbm::JsonLine()
           .add("case", key)
-          .add("mlups", k.best_mlups)
+          .add("mlups", best)
           .add("roofline_mlups", roofline)
-          .add("fraction", k.best_mlups / roofline)
-          .add("bandwidth_gbs", k.best_mlups * bytes / 1e3)
+          .add("fraction", best / roofline)
+          .add("bandwidth_gbs", best * bytes / 1e3)
           .add("bytes_per_update", int(bytes))
           .add("probe_gbs", bw.best_gbs)
           .add("probe", bw.best_probe)
-          .add("cost_vs_bgk", bgk / k.best_mlups - 1)
+          .add("cost_vs_bgk", median)
+          .add("cost_min", costs.front())
+          .add("cost_max", costs.back())
+          .add("rounds", int(m))
           .add("threads", threads)
           .add("clock", timer.name())
           .add("size",
@@ -276,7 +292,7 @@ class LatticeBench {
     const Variant* variant;
     Kernel kernel;
     lbm::Relaxation<T> relaxation;
-    double best_mlups;
+    std::vector<double> mlups;  // per round
   };
 
   void step(const Case& k) {
@@ -322,10 +338,10 @@ int main(int argc, char** argv) {
     }
   }
   // Rounds interleave the probe and every case, so bandwidth drift on a shared machine hits
-  // them alike; each reports its best round.
-  const int rounds = quick ? 2 : 4;
-  const double seconds = quick ? 0.1 : 0.4;
-  const int probe_repetitions = quick ? 3 : 5;
+  // them alike; many short rounds, since a slow spell lasts seconds here.
+  const int rounds = quick ? 4 : 12;
+  const double seconds = quick ? 0.05 : 0.12;
+  const int probe_repetitions = 2;
   std::vector<int> thread_counts{1};
   if (all > 1) thread_counts.push_back(all);
   for (int t : thread_counts) {
@@ -342,12 +358,13 @@ int main(int argc, char** argv) {
     // memory traffic alone reaches the target.
     LatticeBench<lbm::D3Q19, double> d3_cached({128, 16, 16}, "double", true, "_cached", false);
     for (int r = 0; r < rounds; ++r) {
+      const bool reverse = r % 2 == 1;
       probe.round(probe_repetitions, timer);
-      d2_double.round(seconds, timer);
-      d2_float.round(seconds, timer);
-      d3_double.round(seconds, timer);
-      d3_float.round(seconds, timer);
-      if (t == 1) d3_cached.round(seconds, timer);
+      d2_double.round(seconds, timer, reverse);
+      d2_float.round(seconds, timer, reverse);
+      d3_double.round(seconds, timer, reverse);
+      d3_float.round(seconds, timer, reverse);
+      if (t == 1) d3_cached.round(seconds, timer, reverse);
     }
     probe.round(probe_repetitions, timer);
     const Bandwidth bw = probe.emit(t, timer);
