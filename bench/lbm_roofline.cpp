@@ -5,9 +5,9 @@
 // 1. Probe (STREAM-like, bytes counted as in STREAM): copy, triad, triad with non-temporal
 //    stores, in-place update; on 1 thread and on all threads; best of several repetitions.
 //    Arrays of 512 MiB each (`--probe-mib`): the probe must measure memory, not the last-level
-//    cache. Here the in-place update reads 16 and 32 MiB arrays at 95-110 and ~71 GB/s, 64 and
-//    128 MiB ones still ~20% faster than 256 or 512 MiB ones (BENCHMARKS.md), so a smaller
-//    probe inflates the roofline of a lattice that does not fit in the caches.
+//    cache. Here the in-place update reads 16 and 32 MiB arrays at 80-110 and ~71 GB/s, 64 and
+//    128 MiB ones still 8-29% faster than 512 MiB ones (doc/lbm_core.md), so a smaller probe
+//    inflates the roofline of a lattice that does not fit in the caches.
 //    Probe and cases run in interleaved rounds (12; 4 with --quick), the cases forwards and
 //    backwards in turn. `mlups` and the probe are the best round; `cost_vs_bgk` the median of
 //    the per-round ratios to BGK (with cost_min / cost_max). One thread is timed by its CPU
