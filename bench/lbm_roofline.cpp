@@ -8,9 +8,10 @@
 //    cache. Here the in-place update reads 16 and 32 MiB arrays at 80-110 and ~71 GB/s, 64 and
 //    128 MiB ones still 8-29% faster than 512 MiB ones (doc/lbm_core.md), so a smaller probe
 //    inflates the roofline of a lattice that does not fit in the caches.
-//    Probe and cases run in interleaved rounds (12; 4 with --quick), the cases forwards and
-//    backwards in turn. `mlups` and the probe are the best round; `cost_vs_bgk` the median of
-//    the per-round ratios to BGK (with cost_min / cost_max). One thread is timed by its CPU
+//    Probe and cases run in interleaved rounds (12; 4 with --quick); in a round each variant's
+//    steps alternate with BGK steps (B V V B). `mlups` and the probe are the best round;
+//    `cost_vs_bgk` the median over rounds of the variant's step time over BGK's alongside
+//    (with cost_min / cost_max). One thread is timed by its CPU
 //    time (a shared machine's time-sharing does not count), more by wall.
 // 2. LBM: full time steps of a periodic box (ghost fill + fused collide-stream), D2Q9 1024^2
 //    and D3Q19 128^3, double and float, BGK / TRT with LES and forcing on or off, on 1 thread
@@ -213,7 +214,7 @@ class LatticeBench {
       c.collision = v.model;
       c.smagorinsky = v.les ? 0.1 : 0.0;
       if (v.forcing) c.force = {1e-6, 0, 0};
-      Case k{&v, nullptr, {}, {}};
+      Case k{&v, nullptr, {}, {}, {}};
       lbm::dispatch_features(c,
                              [&](auto f) { k.kernel = &lbm::collide_stream<L, decltype(f), T>; });
       k.relaxation.tau = T(c.tau);
@@ -232,36 +233,63 @@ class LatticeBench {
         }
   }
 
-  // Times every variant once for about `seconds` each, in the order of `variants` or, when
-  // `reverse`, backwards (rounds alternate, so drift during a round cancels in the ratios).
-  void round(double seconds, const Timer& timer, bool reverse) {
-    for (std::size_t c = 0; c < cases_.size(); ++c) {
-      Case& k = cases_[reverse ? cases_.size() - 1 - c : c];
-      step(k);  // warm-up
-      long steps = 0;
+  // One round. Each variant runs for about `seconds` in steps alternated with BGK steps as
+  // B V V B (both kernels get local and shift steps alike), timed step by step: its cost is
+  // the ratio of its summed step times to BGK's in the same window, so that a drift of the
+  // machine's speed slower than a few steps cancels. BGK alone (threaded runs): plain steps.
+  void round(double seconds, const Timer& timer) {
+    Case& bgk = cases_.front();
+    const double cells = double(n_[0]) * n_[1] * n_[2];
+    auto timed_step = [&](const Case& k) {
       const double t0 = timer.now();
+      step(k);
+      return timer.now() - t0;
+    };
+    if (cases_.size() == 1) {
+      step(bgk);  // warm-up
+      double t = 0;
+      long steps = 0;
       do {
-        step(k);
+        t += timed_step(bgk);
         ++steps;
-      } while (timer.now() - t0 < seconds);
-      const double cells = double(n_[0]) * n_[1] * n_[2];
-      k.mlups.push_back(cells * steps / (timer.now() - t0) / 1e6);
+      } while (t < seconds);
+      bgk.mlups.push_back(cells * steps / t / 1e6);
+      return;
     }
+    double t_bgk_round = 0;
+    long bgk_steps = 0;
+    for (std::size_t c = 1; c < cases_.size(); ++c) {
+      Case& k = cases_[c];
+      step(k);  // warm-up
+      double t_bgk = 0, t_k = 0;
+      long groups = 0;
+      do {
+        t_bgk += timed_step(bgk);
+        t_k += timed_step(k);
+        t_k += timed_step(k);
+        t_bgk += timed_step(bgk);
+        ++groups;
+      } while (t_bgk + t_k < seconds);
+      k.mlups.push_back(cells * 2 * groups / t_k / 1e6);
+      k.costs.push_back(t_k / t_bgk - 1);
+      t_bgk_round += t_bgk;
+      bgk_steps += 2 * groups;
+    }
+    bgk.mlups.push_back(cells * bgk_steps / t_bgk_round / 1e6);  // one rate per round, too
   }
 
   // mlups: the best round (against the best probe: both near the machine's quiet speed);
-  // cost_vs_bgk: the median over rounds of the round's BGK rate over the variant's, with the
-  // smallest and largest ratio (a slow spell of the shared machine moves both of one round).
+  // cost_vs_bgk: the median over rounds of the variant's cost against the BGK steps alternated
+  // with it, with the smallest and largest.
   void emit(int threads, const Bandwidth& bw, const Timer& timer) const {
     const double bytes = 2.0 * L::Q * sizeof(T);
     const double roofline = bw.best_gbs * 1e9 / bytes / 1e6;
-    const std::vector<double>& bgk = cases_.front().mlups;
     for (const Case& k : cases_) {
       std::string key =
           std::string("roofline_") + L::name + "_" + real_ + "_" + k.variant->name + suffix_;
       if (threads > 1) key += "_threads";
-      std::vector<double> costs;
-      for (std::size_t r = 0; r < k.mlups.size(); ++r) costs.push_back(bgk[r] / k.mlups[r] - 1);
+      std::vector<double> costs = k.costs;
+      if (costs.empty()) costs.push_back(0);  // BGK itself
       std::sort(costs.begin(), costs.end());
       const std::size_t m = costs.size();
       const double median = m % 2 ? costs[m / 2] : 0.5 * (costs[m / 2 - 1] + costs[m / 2]);
@@ -278,7 +306,7 @@ class LatticeBench {
           .add("cost_vs_bgk", median)
           .add("cost_min", costs.front())
           .add("cost_max", costs.back())
-          .add("rounds", int(m))
+          .add("rounds", int(k.mlups.size()))
           .add("threads", threads)
           .add("clock", timer.name())
           .add("size",
@@ -293,6 +321,7 @@ class LatticeBench {
     Kernel kernel;
     lbm::Relaxation<T> relaxation;
     std::vector<double> mlups;  // per round
+    std::vector<double> costs;  // per round: summed step time over BGK's alongside, minus 1
   };
 
   void step(const Case& k) {
@@ -340,7 +369,7 @@ int main(int argc, char** argv) {
   // Rounds interleave the probe and every case, so bandwidth drift on a shared machine hits
   // them alike; many short rounds, since a slow spell lasts seconds here.
   const int rounds = quick ? 4 : 12;
-  const double seconds = quick ? 0.05 : 0.12;
+  const double seconds = quick ? 0.08 : 0.25;
   const int probe_repetitions = 2;
   std::vector<int> thread_counts{1};
   if (all > 1) thread_counts.push_back(all);
@@ -358,13 +387,12 @@ int main(int argc, char** argv) {
     // memory traffic alone reaches the target.
     LatticeBench<lbm::D3Q19, double> d3_cached({128, 16, 16}, "double", true, "_cached", false);
     for (int r = 0; r < rounds; ++r) {
-      const bool reverse = r % 2 == 1;
       probe.round(probe_repetitions, timer);
-      d2_double.round(seconds, timer, reverse);
-      d2_float.round(seconds, timer, reverse);
-      d3_double.round(seconds, timer, reverse);
-      d3_float.round(seconds, timer, reverse);
-      if (t == 1) d3_cached.round(seconds, timer, reverse);
+      d2_double.round(seconds, timer);
+      d2_float.round(seconds, timer);
+      d3_double.round(seconds, timer);
+      d3_float.round(seconds, timer);
+      if (t == 1) d3_cached.round(seconds, timer);
     }
     probe.round(probe_repetitions, timer);
     const Bandwidth bw = probe.emit(t, timer);
