@@ -110,6 +110,49 @@ TEST(Collision, ConservesMassAndAddsForce) {
   expect_collision_invariants<lbm::D3Q27, Features<CollisionModel::trt, true, false>>();
 }
 
+// Hou et al. (1996) eq. 14 written out: Pi_neq = sum_q c_q c_q (f_q - f_q^eq(rho, u)) with
+// u = m / rho, tau = (tau0 + sqrt(tau0^2 + 18 sqrt2 Cs^2 |Pi_neq| / rho)) / 2; smagorinsky_tau
+// forms rho Pi_neq from the momentum instead. Both on populations far from equilibrium, with
+// the Guo-shifted momentum of a body force, and the TRT rates of tau against Ginzburg's
+// Lambda = (tau - 1/2)(tau- - 1/2).
+template <class L>
+void expect_smagorinsky_matches_definition() {
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> d(0.02, 0.2);
+  const double force[3] = {1e-3, -2e-3, L::D == 3 ? 5e-4 : 0.0}, tau0 = 0.57, cs = 0.16;
+  for (int sample = 0; sample < 20; ++sample) {
+    double f[L::Q], feq[L::Q], rho, j[3], m[3], u[3];
+    for (double& v : f) v = d(gen);
+    lbm::cell::moments<L>(f, rho, j);
+    lbm::cell::momentum<true, L::D>(j, force, 1.0, m);
+    lbm::cell::velocity<true, L::D>(rho, j, force, 1.0, u);
+    lbm::cell::equilibrium<L>(rho, u, feq);
+    double pi[3][3] = {};
+    for (int q = 0; q < L::Q; ++q)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) pi[a][b] += L::c[q][a] * L::c[q][b] * (f[q] - feq[q]);
+    double norm2 = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) norm2 += pi[a][b] * pi[a][b];
+    const double c = 18 * std::sqrt(2.0) * cs * cs;
+    const double expected = 0.5 * (tau0 + std::sqrt(tau0 * tau0 + c * std::sqrt(norm2) / rho));
+    const double tau = lbm::cell::smagorinsky_tau<L>(f, rho, m, tau0, cs);
+    EXPECT_NEAR(tau, expected, 1e-13 * expected) << L::name << " sample " << sample;
+    EXPECT_GT(tau, tau0 + 1e-4) << "far from equilibrium the eddy viscosity is not small";
+    lbm::Relaxation<double> p;
+    p.magic = 0.21;
+    const auto r = lbm::cell::rates_of_tau<lbm::Features<CollisionModel::trt, true, true>>(tau, p);
+    EXPECT_NEAR((tau - 0.5) * (1 / r.omega_minus - 0.5), p.magic, 1e-14);
+    EXPECT_NEAR(r.shift_odd, 1 / r.omega_minus - 0.5, 1e-14);
+  }
+}
+
+TEST(Collision, SmagorinskyTimeMatchesItsDefinition) {
+  expect_smagorinsky_matches_definition<lbm::D2Q9>();
+  expect_smagorinsky_matches_definition<lbm::D3Q19>();
+  expect_smagorinsky_matches_definition<lbm::D3Q27>();
+}
+
 TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
   const double u[3] = {0.05, -0.02, 0.01};
   double feq[19];
