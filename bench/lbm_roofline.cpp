@@ -190,8 +190,9 @@ const Variant variants[] = {
 };
 
 // One lattice and real type: a periodic block shared by all variants; each variant's kernel is
-// the one the Solver would pick (dispatch_features). A timed run is full steps: ghost fill +
-// collide-stream + swap, as Solver::step for a periodic box.
+// the one the Solver would pick (dispatch_features). A timed run is full steps: ghost fill (y and
+// z; x too where the x seam has not been swept) + collide-stream + swap, as Solver::step for a
+// periodic box.
 template <class L, class T>
 class LatticeBench {
  public:
@@ -205,8 +206,10 @@ class LatticeBench {
         suffix_(suffix),
         ghost_fill_(ghost_fill),
         block_(n),
-        fill_({true, true, true}, lbm::GhostPopulations::crossing) {
+        fill_({true, true, true}, lbm::GhostPopulations::crossing),
+        yz_fill_({false, true, true}, lbm::GhostPopulations::crossing) {
     spans_.build(block_);
+    if (ghost_fill_) spans_.add_x_seam(block_, {true, true, true});
     for (const Variant& v : variants) {
       if (only_bgk && std::strcmp(v.name, "bgk") != 0) continue;
       lbm::FluidConfig c;
@@ -324,8 +327,11 @@ class LatticeBench {
     std::vector<double> costs;  // per round: summed step time over BGK's alongside, minus 1
   };
 
+  // As Solver::step for a periodic box: the sweep handles the x seam, so the fill leaves x out
+  // in a shift step and in a local step after one (x_images_).
   void step(const Case& k) {
-    if (ghost_fill_) fill_.fill(block_);
+    if (ghost_fill_) (block_.shift_step() || x_images_ ? yz_fill_ : fill_).fill(block_);
+    x_images_ = ghost_fill_ && block_.shift_step();
     k.kernel(block_, spans_, k.relaxation);
     block_.swap();
   }
@@ -335,7 +341,8 @@ class LatticeBench {
   const char* suffix_;
   bool ghost_fill_;
   lbm::Block<L, T> block_;
-  lbm::PeriodicGhostFill<L, T> fill_;
+  lbm::PeriodicGhostFill<L, T> fill_, yz_fill_;
+  bool x_images_ = false;
   lbm::RowSpans spans_;
   std::vector<Case> cases_;
 };

@@ -406,7 +406,8 @@ TEST(Threads, ThreadedStepsMatchSerialBitwise) {
 
 // The default ghost fill copies only the populations that cross into the block; the state after
 // some steps equals that of a fill copying all Q (obstacle across the periodic boundary,
-// moving wall, all three axes wrapping their edges and corners).
+// moving wall, all three axes wrapping their edges and corners) in every fluid cell (solid
+// cells hold populations nothing reads but the bounce-back links).
 TEST(Halo, CrossingPopulationsSuffice) {
   lbm::FluidConfig c;
   c.tau = 0.7;
@@ -435,9 +436,82 @@ TEST(Halo, CrossingPopulationsSuffice) {
       for (int x = 0; x < 12; ++x)
         for (int q = 0; q < 19; ++q) {
           const lbm::Index i = all->block().index(x, y, z);
+          if (all->block().flags()[i] == lbm::solid) continue;  // bounce-back only
           ASSERT_EQ(crossing->block().src(q)[i], all->block().src(q)[i])
               << x << " " << y << " " << z;
         }
+}
+
+// The sweep handles the periodic x seam itself (RowSpans::add_x_seam) and the ghost fill leaves x
+// out; the state equals that of a separate fill of the x ghosts before every sweep (a custom
+// ghost fill, which the Solver leaves as it is), after local and after shift steps: all axes
+// periodic with TRT, LES and forcing and an x extent that is not a whole number of SIMD packs;
+// moving walls on y with an obstacle across the x seam (wall ghost rows and solid ghost cells
+// stay with the boundaries, so the unused populations of solid cells may differ; fluid cells
+// must not); D2Q9 with walls; a state written between steps (the images are refilled).
+template <class L>
+void expect_x_seam_matches_fill(const lbm::Extent& n, bool walls, CollisionModel model, bool les) {
+  lbm::FluidConfig c;
+  c.tau = 0.62;
+  c.collision = model;
+  c.smagorinsky = les ? 0.15 : 0.0;
+  c.force = {2e-5, -1e-5, L::D == 3 ? 3e-6 : 0.0};
+  auto make = [&]() {
+    auto s = std::make_unique<lbm::Solver<L>>(n, c);
+    if (walls) {
+      s->set_face(Face::ylo, lbm::BoundaryType::wall);
+      s->set_face(Face::yhi, lbm::BoundaryType::wall, {0.03, 0, 0.01});
+      const long nx = n[0];
+      s->set_solid([nx](long x, long y, long) { return (x + 2) % nx < 4 && y > 2 && y < 6; });
+    }
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> d(-0.03, 0.03);
+    s->initialize([&](long, long, long, double& rho, std::array<double, 3>& u) {
+      rho = 1 + d(gen);
+      u = {d(gen), d(gen), L::D == 3 ? d(gen) : 0.0};
+    });
+    return s;
+  };
+  auto seam = make();
+  auto filled = make();
+  filled->set_ghost_fill(std::make_unique<lbm::PeriodicGhostFill<L, double>>(
+      std::array<bool, 3>{true, !walls, true}, lbm::GhostPopulations::crossing));
+  auto expect_same = [&](const char* when) {
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x)
+          for (int q = 0; q < L::Q; ++q) {
+            const lbm::Index i = seam->block().index(x, y, z);
+            if (seam->block().flags()[i] == lbm::solid) continue;  // bounce-back only
+            ASSERT_EQ(seam->block().src(q)[i], filled->block().src(q)[i])
+                << L::name << " " << when << " step " << seam->time_step() << " cell " << x << " "
+                << y << " " << z << " q " << q;
+          }
+  };
+  const auto& seam_solver = *seam;
+  for (int steps : {1, 24}) {  // ends after a local step, then after a shift step
+    seam->run(steps);
+    filled->run(steps);
+    EXPECT_FALSE(seam->spans().seam_reads.empty());
+    EXPECT_TRUE(filled->spans().seam_reads.empty());
+    EXPECT_TRUE(seam->spans().seam_complete);
+    expect_same("run");
+  }
+  // A cell set between a shift and a local step: its image must come from a fill.
+  seam->run(1);
+  filled->run(1);
+  ASSERT_TRUE(seam_solver.block().shift_step() == false);
+  for (auto* s : {seam.get(), filled.get()}) s->set_equilibrium(n[0] - 1, 1, 0, 1.01, {0.02, 0, 0});
+  seam->run(3);
+  filled->run(3);
+  expect_same("after set_equilibrium");
+}
+
+TEST(Halo, XSeamInSweepMatchesSeparateFill) {
+  expect_x_seam_matches_fill<lbm::D3Q19>({21, 10, 9}, false, CollisionModel::trt, true);
+  expect_x_seam_matches_fill<lbm::D3Q19>({16, 10, 7}, true, CollisionModel::bgk, false);
+  expect_x_seam_matches_fill<lbm::D2Q9>({19, 12, 1}, true, CollisionModel::trt, false);
+  expect_x_seam_matches_fill<lbm::D2Q9>({5, 6, 1}, false, CollisionModel::bgk, true);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #define LBM_KERNEL_HPP
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -18,18 +19,36 @@ namespace lbm {
 
 // Per-row lists of [x0, x1) intervals of cells the bulk sweep updates (flag == fluid).
 // Rows are numbered r = y + ny * z. Built once per flag change, never per step.
+//
+// Optionally the periodic x seam (add_x_seam), for a block whose x axis wraps onto itself: in
+// a shift step the sweep then reads a population that crosses x = 0 or x = nx from its periodic
+// image (x = nx - 1 for the ghost x = -1, x = 0 for x = nx) instead of the ghost, and writes
+// the populations that leave through x = nx or x = -1 to their images too, where the next
+// (local) step reads them: the ghost fill can leave x out in both steps (it was 10% of a 128^3
+// D3Q19 step: one element per row and population, two cache lines each, in a pass of its
+// own). Safe in place: an image slot is read and written only by the one seam cell that also
+// owns it in the AA pattern (the cell that would update it is a ghost).
 struct RowSpans {
   struct Span {
     int x0, x1;
   };
   std::vector<Index> row_begin;  // spans of row r: [row_begin[r], row_begin[r + 1])
   std::vector<Span> spans;
+  // Seam: per row, bit q set = in a shift step read population q (c_x != 0) from its image;
+  // empty = no seam. A clear bit leaves the ghost to the boundaries (a wall ghost row, a solid
+  // ghost cell).
+  std::vector<std::uint32_t> seam_reads;
+  // Whether every row's cells at x = 0 and nx - 1 are swept (in a span) or solid: then the
+  // shift step has written every image the next local step reads.
+  bool seam_complete = false;
 
   template <class B>
   void build(const B& block) {
     const int nx = block.nx(), ny = block.ny(), nz = block.nz();
     row_begin.assign(1, 0);
     spans.clear();
+    seam_reads.clear();
+    seam_complete = false;
     for (int z = 0; z < nz; ++z)
       for (int y = 0; y < ny; ++y) {
         const std::uint8_t* fl = block.flags() + block.index(0, y, z);
@@ -46,6 +65,36 @@ struct RowSpans {
       }
   }
   Index rows() const { return static_cast<Index>(row_begin.size()) - 1; }
+
+  // The seam of a block whose x axis is periodic and not decomposed. `periodic_rows[a]`
+  // (a = 1, 2): whether the ghost rows of axis a hold neighbour state (periodic) rather than
+  // boundary populations.
+  template <class B>
+  void add_x_seam(const B& block, std::array<bool, 3> periodic_rows) {
+    using L = typename B::Lattice;
+    static_assert(L::Q <= 32, "one bit per population");
+    const int n[3] = {block.nx(), block.ny(), block.nz()};
+    seam_reads.assign(static_cast<std::size_t>(rows()), 0);
+    seam_complete = true;
+    const std::uint8_t* flags = block.flags();
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y) {
+        const Index r = y + Index(n[1]) * z;
+        for (int q = 0; q < L::Q; ++q) {
+          const int cx = L::c[q][0], ys = y - L::c[q][1], zs = z - L::c[q][2];
+          const bool row_y = (ys >= 0 && ys < n[1]) || periodic_rows[1];
+          const bool row_z = (zs >= 0 && zs < n[2]) || periodic_rows[2];
+          if (cx != 0 && row_y && row_z && flags[block.index(cx > 0 ? -1 : n[0], ys, zs)] != solid)
+            seam_reads[r] |= 1u << q;
+        }
+        for (const int x : {0, n[0] - 1}) {
+          bool swept = flags[block.index(x, y, z)] == solid;
+          for (Index k = row_begin[r]; k < row_begin[r + 1]; ++k)
+            swept = swept || (spans[k].x0 <= x && x < spans[k].x1);
+          seam_complete = seam_complete && swept;
+        }
+      }
+  }
 };
 
 // Updates every cell listed in `spans`: reads block.src(), writes block.dst(). Does not swap.
@@ -71,8 +120,10 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
     write[q] = block.dst_offset(q);
   }
   T* __restrict f = block.data();
-  const int ny = block.ny();
-  const Index rows = spans.rows();
+  const int nx = block.nx(), ny = block.ny();
+  const Index rows = spans.rows(), next_row = block.stride(1);
+  const bool seam = block.shift_step() && !spans.seam_reads.empty();
+  const int seam_pack = (nx - 1) / W * W, seam_lane = nx - 1 - seam_pack;  // holds x = nx - 1
   parallel_region(block.worth_threads(), [&] {
     // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
     const Relaxation<T> p = relaxation;
@@ -87,11 +138,13 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
         in[q] = f + read[q] + row;
         out[q] = f + write[q] + row;
       }
+      const std::uint32_t images = seam ? spans.seam_reads[r] : 0;
       // The packs of a span run from the one holding x0 to the one holding x1 - 1; whole packs
       // get full stores, the part packs at either end masked ones. One copy of the collision
       // serves both, so that every cell sees the same instructions (floating-point contraction
       // included) wherever the span and pack boundaries fall: results do not depend on the block
-      // decomposition.
+      // decomposition. The seam (RowSpans::add_x_seam) adds to the pack of x = 0 and to the one
+      // of x = nx - 1 (its lane `seam_lane`) the loads from and stores to the periodic images.
       for (Index s = spans.row_begin[r]; s < spans.row_begin[r + 1]; ++s) {
         const int x0 = spans.spans[s].x0, x1 = spans.spans[s].x1;
         for (int x = x0 / W * W; x < x1; x += W) {
@@ -100,6 +153,20 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
             __builtin_prefetch(in[q] + x + prefetch_lines * W, 1);
             v[q] = simd::load_once<V>(in[q] + x);
           });
+          const bool first = seam && x == 0 && x0 == 0;
+          const bool last = seam && x == seam_pack && x1 == nx;
+          if (first)
+            static_for<0, Q>([&](auto q) {
+              if constexpr (L::c[q][0] == 1) {
+                if (images >> q & 1u) simd::set_lane(v[q], 0, in[q] + nx);
+                __builtin_prefetch(in[q] + nx + next_row);  // the next row's image
+              }
+            });
+          if (last)
+            static_for<0, Q>([&](auto q) {
+              if constexpr (L::c[q][0] == -1)
+                if (images >> q & 1u) simd::set_lane(v[q], seam_lane, in[q] - 1);
+            });
           cell::collide<L, F>(v, p, rates);
           if (x >= x0 && x + W <= x1) {
             static_for<0, Q>([&](auto q) { simd::store(out[q] + x, v[q]); });
@@ -107,6 +174,15 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
             const int k0 = std::max(x0 - x, 0), k1 = std::min(x1 - x, W);
             static_for<0, Q>([&](auto q) { simd::store_lanes(out[q] + x, v[q], k0, k1); });
           }
+          if (first)
+            static_for<0, Q>([&](auto q) {
+              if constexpr (L::c[q][0] == -1) simd::store_lanes(out[q] + nx, v[q], 0, 1);
+            });
+          if (last)
+            static_for<0, Q>([&](auto q) {
+              if constexpr (L::c[q][0] == 1)
+                simd::store_lanes(out[q] - 1 - seam_lane, v[q], seam_lane, seam_lane + 1);
+            });
         }
       }
     }

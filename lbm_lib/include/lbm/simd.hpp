@@ -122,6 +122,23 @@ LBM_INLINE V load_once(const T* p) {
   return v;
 }
 
+// Sets lane k of a pack to *p (one masked broadcast; the pack stays in its register).
+template <class V, class T>
+LBM_INLINE void set_lane(V& v, int k, const T* p) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) == 64 && sizeof(T) == 8) {
+    v = reinterpret_cast<V>(_mm512_mask_broadcastsd_pd(reinterpret_cast<__m512d>(v),
+                                                       __mmask8(1u << k), _mm_load_sd(p)));
+    return;
+  } else if constexpr (sizeof(V) == 64 && sizeof(T) == 4) {
+    v = reinterpret_cast<V>(_mm512_mask_broadcastss_ps(reinterpret_cast<__m512>(v),
+                                                       __mmask16(1u << k), _mm_load_ss(p)));
+    return;
+  }
+#endif
+  v[k] = *p;
+}
+
 // Stores a whole pack to `p` (any alignment).
 template <class V, class T>
 LBM_INLINE void store(T* p, const V& v) {

@@ -209,6 +209,7 @@ class Solver {
     cell::equilibrium<L>(T(rho), uu, eq);
     const Index i = block_.index(x, y, z);
     for (int q = 0; q < L::Q; ++q) block_.src(q)[i] = eq[q];
+    x_images_ = false;
   }
 
   // --- time loop ---------------------------------------------------------------------------------
@@ -221,12 +222,17 @@ class Solver {
       boundaries_.apply(block_, relaxation_.force);
       kernel_(block_, border_, relaxation_);
     } else {
-      ghost_fill_->fill(block_);
+      if (skips_x_fill())
+        yz_fill_->fill(block_);
+      else
+        ghost_fill_->fill(block_);
       boundaries_.apply(block_, relaxation_.force);
       kernel_(block_, spans_, relaxation_);
     }
     for (auto& sweep : sweeps_) sweep(*this);
+    const bool seam_shift = seam_[0] && block_.shift_step();
     block_.swap();
+    x_images_ = seam_shift && sweeps_.empty() && spans_.seam_complete;
     ++time_;
     if (config_.guard_interval > 0 && time_ % config_.guard_interval == 0) check_stability();
   }
@@ -236,7 +242,11 @@ class Solver {
   long time_step() const { return time_; }
 
   // --- state -------------------------------------------------------------------------------------
-  BlockType& block() { return block_; }
+  // Writable access may change populations: the x seam's images are then refilled.
+  BlockType& block() {
+    x_images_ = false;
+    return block_;
+  }
   const BlockType& block() const { return block_; }
   const FluidConfig& config() const { return config_; }
   const Relaxation<T>& relaxation() const { return relaxation_; }
@@ -354,10 +364,20 @@ class Solver {
     validate(faces_, L::D);
     if (solid_dirty_) mark_solid();
     boundaries_.build(block_, faces_, T(config_.rho0));
+    seam_ = {};
+    yz_fill_.reset();
     if (!custom_ghost_fill_) {
       std::array<bool, 3> periodic;
       for (int a = 0; a < 3; ++a) periodic[a] = faces_[2 * a].type == BoundaryType::periodic;
       ghost_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(periodic, ghost_populations());
+      // A periodic x with crossing populations only: the sweep handles the x seam
+      // (RowSpans::add_x_seam) and the fill may leave x out (skips_x_fill). Extrapolated faces
+      // read whole ghost cells before the sweep: there the fill wraps x.
+      if (periodic[0] && ghost_populations() == GhostPopulations::crossing) {
+        seam_ = periodic;
+        yz_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(
+            std::array<bool, 3>{false, periodic[1], periodic[2]}, GhostPopulations::crossing);
+      }
     }
     overlapped_ = overlap_ != HaloOverlap::off && ghost_fill_->overlaps();
     if (overlapped_) build_interior_area();
@@ -377,6 +397,8 @@ class Solver {
 
   void build_spans() {
     spans_.build(block_);
+    if (seam_[0]) spans_.add_x_seam(block_, seam_);
+    x_images_ = false;
     if (overlapped_) split_spans();
     spans_dirty_ = false;
   }
@@ -459,6 +481,14 @@ class Solver {
     }
   }
 
+  // Whether this step's ghost fill may leave x out: the seam serves every cell that pulls
+  // across x (no other sweep, every seam cell swept or solid), in a shift step by reading the
+  // images, in a local step from the images the shift step before it wrote.
+  bool skips_x_fill() const {
+    return seam_[0] && sweeps_.empty() && spans_.seam_complete &&
+           (block_.shift_step() || x_images_);
+  }
+
   // Extrapolated faces (velocity, pressure, outflow) read the full state of ghost cells next to
   // them; otherwise a ghost fill only needs the populations that cross into the block.
   GhostPopulations ghost_populations() const {
@@ -509,6 +539,12 @@ class Solver {
   Boundaries<L, T> boundaries_;
   std::unique_ptr<GhostFill<L, T>> ghost_fill_;
   bool custom_ghost_fill_ = false;
+  // The x seam in the sweep: [0] on, [1], [2] whether y, z ghost rows are periodic; yz_fill_
+  // is the ghost fill without x; x_images_: the last step was a seam shift step that wrote
+  // every image the coming local step reads, and nothing has written populations since.
+  std::array<bool, 3> seam_{};
+  std::unique_ptr<GhostFill<L, T>> yz_fill_;
+  bool x_images_ = false;
   std::vector<Sweep> sweeps_;
   void (*kernel_)(BlockType&, const RowSpans&, const Relaxation<T>&) = nullptr;
   bool dirty_ = true;
