@@ -179,6 +179,43 @@ TEST(ImbSweep, MatchesShareByShareOperator3DTrtLesForcing) {
               particle(6, {19.5, 2.2, 14.9}, 2.9, {0, 0, 0.01}, {0.001, 0, 0})});
 }
 
+// Covered cells on the periodic x seam: the solver's x seam copies the x ghosts of their rows
+// (RowSpans::seam_copies) instead of filling all x ghosts; several steps of both kinds give bit
+// for bit the state and loads of a run whose ghost fill wraps x every step.
+TEST(ImbSweep, SeamCopiesMatchTheFullXFill) {
+  lbm::FluidConfig config;
+  config.tau = 0.7;
+  config.guard_interval = 0;
+  auto run = [&](bool full_fill, std::vector<lbm::imb::ParticleLoad>& loads) {
+    auto fluid = std::make_unique<lbm::Solver<lbm::D2Q9>>(lbm::Extent{45, 38, 1}, config);
+    periodic_shear_wave(*fluid);
+    if (full_fill)
+      fluid->set_ghost_fill(std::make_unique<lbm::PeriodicGhostFill<lbm::D2Q9, double>>(
+          std::array<bool, 3>{true, true, true}, lbm::GhostPopulations::crossing));
+    lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(*fluid, lbm::imb::Weighting::noble_torczynski);
+    imb.set_particles({particle(1, {1.7, 30.2, 0}, 4.1, {0.0, 0.02, 0}, {0, 0, 0.001}),
+                       particle(2, {43.5, 9.0, 0}, 3.2, {0.01, 0, 0}, {0, 0, -0.002})});
+    fluid->run(7);
+    EXPECT_EQ(fluid->spans().seam_copies.empty(), full_fill);
+    loads = imb.loads();
+    return fluid;
+  };
+  std::vector<lbm::imb::ParticleLoad> seam_loads, full_loads;
+  const auto seam = run(false, seam_loads);
+  const auto full = run(true, full_loads);
+  const auto& b = seam->block();
+  for (int y = 0; y < 38; ++y)
+    for (int x = 0; x < 45; ++x)
+      for (int q = 0; q < 9; ++q)
+        ASSERT_EQ(b.src(q)[b.index(x, y, 0)], full->block().src(q)[b.index(x, y, 0)])
+            << "cell " << x << " " << y << " q " << q;
+  for (std::size_t k = 0; k < seam_loads.size(); ++k)
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_EQ(seam_loads[k].force[d], full_loads[k].force[d]);
+      EXPECT_EQ(seam_loads[k].torque[d], full_loads[k].torque[d]);
+    }
+}
+
 // Enough packs for the sweep to fork: the loads and the flow are bit for bit those of one
 // thread (fixed summation order).
 TEST(ImbSweep, IdenticalForAnyThreadCount) {

@@ -494,7 +494,7 @@ void expect_x_seam_matches_fill(const lbm::Extent& n, bool walls, CollisionModel
     filled->run(steps);
     EXPECT_FALSE(seam->spans().seam_reads.empty());
     EXPECT_TRUE(filled->spans().seam_reads.empty());
-    EXPECT_TRUE(seam->spans().seam_complete);
+    EXPECT_TRUE(seam->spans().seam_copies.empty());
     expect_same("run");
   }
   // A cell set between a shift and a local step: its image must come from a fill.

@@ -38,9 +38,14 @@ struct RowSpans {
   // empty = no seam. A clear bit leaves the ghost to the boundaries (a wall ghost row, a solid
   // ghost cell).
   std::vector<std::uint32_t> seam_reads;
-  // Whether every row's cells at x = 0 and nx - 1 are swept (in a span) or solid: then the
-  // shift step has written every image the next local step reads.
-  bool seam_complete = false;
+  // Where a cell at x = 0 or nx - 1 is neither swept nor solid (an IMB-covered cell), the
+  // x ghosts of its row and the neighbouring rows, as copies ghost <- source of one population
+  // (in src terms), made before each step by copy_seam_ghosts() in place of the x fill.
+  struct GhostCopy {
+    Index ghost, source;
+    int q;
+  };
+  std::vector<GhostCopy> seam_copies;
 
   template <class B>
   void build(const B& block) {
@@ -48,7 +53,7 @@ struct RowSpans {
     row_begin.assign(1, 0);
     spans.clear();
     seam_reads.clear();
-    seam_complete = false;
+    seam_copies.clear();
     for (int z = 0; z < nz; ++z)
       for (int y = 0; y < ny; ++y) {
         const std::uint8_t* fl = block.flags() + block.index(0, y, z);
@@ -75,7 +80,8 @@ struct RowSpans {
     static_assert(L::Q <= 32, "one bit per population");
     const int n[3] = {block.nx(), block.ny(), block.nz()};
     seam_reads.assign(static_cast<std::size_t>(rows()), 0);
-    seam_complete = true;
+    seam_copies.clear();
+    std::vector<bool> open_seam(static_cast<std::size_t>(rows()), false);
     const std::uint8_t* flags = block.flags();
     for (int z = 0; z < n[2]; ++z)
       for (int y = 0; y < n[1]; ++y) {
@@ -91,9 +97,38 @@ struct RowSpans {
           bool swept = flags[block.index(x, y, z)] == solid;
           for (Index k = row_begin[r]; k < row_begin[r + 1]; ++k)
             swept = swept || (spans[k].x0 <= x && x < spans[k].x1);
-          seam_complete = seam_complete && swept;
+          if (!swept) open_seam[static_cast<std::size_t>(r)] = true;
         }
       }
+    // Rows next to an open seam (within one cell in y and z, periodic ones wrapping): their x
+    // ghosts are copied as the x fill would (the y and z fill then carries them into the ghost
+    // rows).
+    auto wrap = [](int i, int m, bool periodic) { return periodic ? (i + m) % m : i; };
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y) {
+        bool near = false;
+        for (int dz = L::D == 3 ? -1 : 0; dz <= (L::D == 3 ? 1 : 0); ++dz)
+          for (int dy = -1; dy <= 1; ++dy) {
+            const int yy = wrap(y + dy, n[1], periodic_rows[1]);
+            const int zz = wrap(z + dz, n[2], periodic_rows[2]);
+            if (yy >= 0 && yy < n[1] && zz >= 0 && zz < n[2])
+              near = near || open_seam[static_cast<std::size_t>(yy + Index(n[1]) * zz)];
+          }
+        if (!near) continue;
+        for (int q = 0; q < L::Q; ++q) {
+          const int cx = L::c[q][0];
+          if (cx != 0)
+            seam_copies.push_back({block.index(cx > 0 ? -1 : n[0], y, z),
+                                   block.index(cx > 0 ? n[0] - 1 : 0, y, z), q});
+        }
+      }
+  }
+
+  // The x ghost copies of the open seam rows (seam_copies), as PeriodicGhostFill would make
+  // them; before the y and z fill.
+  template <class B>
+  void copy_seam_ghosts(B& block) const {
+    for (const GhostCopy& c : seam_copies) block.src(c.q)[c.ghost] = block.src(c.q)[c.source];
   }
 };
 

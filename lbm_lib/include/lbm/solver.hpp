@@ -31,6 +31,10 @@
 namespace lbm {
 
 // Runtime choice of the fluid model, lattice units.
+// What an extra sweep (Solver::add_sweep) pulls from: any cell's neighbours, or only those of
+// excluded cells (the IMB sweep).
+enum class SweepPulls { any, excluded_cells };
+
 struct FluidConfig {
   double tau = 1.0;  // relaxation time (TRT: the viscous tau+), > 1/2
   CollisionModel collision = CollisionModel::bgk;
@@ -178,7 +182,12 @@ class Solver {
     return overlapped_;
   }
   // Adds a sweep run after the bulk sweep, before the swap (reads src, writes dst).
-  void add_sweep(Sweep sweep) { sweeps_.push_back(std::move(sweep)); }
+  // `SweepPulls::excluded_cells`: it pulls only for excluded cells, whose x ghosts the x seam
+  // copies (RowSpans::seam_copies); `any`: the x fill runs every step.
+  void add_sweep(Sweep sweep, SweepPulls pulls = SweepPulls::any) {
+    sweeps_.push_back(std::move(sweep));
+    sweeps_need_x_ghosts_ = sweeps_need_x_ghosts_ || pulls == SweepPulls::any;
+  }
 
   // Sets every cell to the equilibrium of (rho, u) given by `init(gx, gy, gz, rho, u)`.
   void initialize(
@@ -222,17 +231,19 @@ class Solver {
       boundaries_.apply(block_, relaxation_.force);
       kernel_(block_, border_, relaxation_);
     } else {
-      if (skips_x_fill())
+      if (skips_x_fill()) {
+        spans_.copy_seam_ghosts(block_);
         yz_fill_->fill(block_);
-      else
+      } else {
         ghost_fill_->fill(block_);
+      }
       boundaries_.apply(block_, relaxation_.force);
       kernel_(block_, spans_, relaxation_);
     }
     for (auto& sweep : sweeps_) sweep(*this);
     const bool seam_shift = seam_[0] && block_.shift_step();
     block_.swap();
-    x_images_ = seam_shift && sweeps_.empty() && spans_.seam_complete;
+    x_images_ = seam_shift && !sweeps_need_x_ghosts_;
     ++time_;
     if (config_.guard_interval > 0 && time_ % config_.guard_interval == 0) check_stability();
   }
@@ -481,12 +492,12 @@ class Solver {
     }
   }
 
-  // Whether this step's ghost fill may leave x out: the seam serves every cell that pulls
-  // across x (no other sweep, every seam cell swept or solid), in a shift step by reading the
-  // images, in a local step from the images the shift step before it wrote.
+  // Whether this step's ghost fill may leave x out: the seam serves every swept cell that pulls
+  // across x, in a shift step by reading the images, in a local step from the images the shift
+  // step before it wrote; the rows next to excluded seam cells get their x ghosts copied
+  // (RowSpans::copy_seam_ghosts). Not where a sweep may pull for other than excluded cells.
   bool skips_x_fill() const {
-    return seam_[0] && sweeps_.empty() && spans_.seam_complete &&
-           (block_.shift_step() || x_images_);
+    return seam_[0] && !sweeps_need_x_ghosts_ && (block_.shift_step() || x_images_);
   }
 
   // Extrapolated faces (velocity, pressure, outflow) read the full state of ghost cells next to
@@ -546,6 +557,7 @@ class Solver {
   std::unique_ptr<GhostFill<L, T>> yz_fill_;
   bool x_images_ = false;
   std::vector<Sweep> sweeps_;
+  bool sweeps_need_x_ghosts_ = false;  // a sweep added with SweepPulls::any
   void (*kernel_)(BlockType&, const RowSpans&, const Relaxation<T>&) = nullptr;
   bool dirty_ = true;
   bool spans_dirty_ = false;

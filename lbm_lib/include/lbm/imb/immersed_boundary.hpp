@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "lbm/imb/coverage.hpp"
@@ -69,7 +70,8 @@ class ImmersedBoundary {
       else
         sweep_ = &ImmersedBoundary::template sweep<F, Weighting::noble_torczynski>;
     });
-    solver.add_sweep([this](SolverType&) { (this->*sweep_)(); });
+    // Pulls only for its covered (excluded) cells: the x seam stays with the bulk sweep.
+    solver.add_sweep([this](SolverType&) { (this->*sweep_)(); }, SweepPulls::excluded_cells);
   }
   ImmersedBoundary(const ImmersedBoundary&) = delete;
   ImmersedBoundary& operator=(const ImmersedBoundary&) = delete;
@@ -81,7 +83,7 @@ class ImmersedBoundary {
     particles_ = std::move(particles);
     Domain domain;
     for (int a = 0; a < 3; ++a) {
-      domain.size[a] = solver_.block().global_size()[a];
+      domain.size[a] = std::as_const(solver_).block().global_size()[a];
       domain.periodic[a] = solver_.faces()[2 * a].type == BoundaryType::periodic;
     }
     coverage_.build(domain, particles_);
@@ -154,7 +156,7 @@ class ImmersedBoundary {
   // increasing block index, with their per-lane inputs; lists the block indices they update
   // (cell_index_), the load segments (one per particle and pack) and each particle's segments.
   void build_packs() {
-    const Block<L, T>& block = solver_.block();
+    const Block<L, T>& block = std::as_const(solver_).block();
     const auto& cells = coverage_.cells();
     const auto& lo = block.offset();
     const auto& n = block.extent();
@@ -298,7 +300,7 @@ class ImmersedBoundary {
   template <class F, Weighting Wt>
   void sweep() {
     const Index n_packs = static_cast<Index>(packs_.size());
-    const Block<L, T>& block = solver_.block();
+    const Block<L, T>& block = std::as_const(solver_).block();
     parallel_region(n_packs >= min_packs_for_threads, [&] {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
       // From lane 0 of a pack to lane 0 of its pull source and of its destination, and to lane
