@@ -30,11 +30,11 @@
 
 namespace lbm {
 
-// Runtime choice of the fluid model, lattice units.
 // What an extra sweep (Solver::add_sweep) pulls from: any cell's neighbours, or only those of
 // excluded cells (the IMB sweep).
 enum class SweepPulls { any, excluded_cells };
 
+// Runtime choice of the fluid model, lattice units.
 struct FluidConfig {
   double tau = 1.0;  // relaxation time (TRT: the viscous tau+), > 1/2
   CollisionModel collision = CollisionModel::bgk;
