@@ -253,7 +253,9 @@ class Solver {
   long time_step() const { return time_; }
 
   // --- state -------------------------------------------------------------------------------------
-  // Writable access may change populations: the x seam's images are then refilled.
+  // Writable access may change populations: the next step then refills the x seam's images.
+  // Populations written through a reference kept from an earlier call (across step()) are not
+  // seen by that check: call block() again for each round of writes.
   BlockType& block() {
     x_images_ = false;
     return block_;
