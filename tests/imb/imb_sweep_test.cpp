@@ -55,8 +55,7 @@ Reference reference_step(const lbm::Solver<L>& fluid, const std::vector<double>&
     double m[3];
     lbm::cell::momentum<F::forcing>(j, p.force, 1.0, m);
     double omega = 1.0 / p.tau;
-    if constexpr (F::les)
-      omega = 1.0 / lbm::cell::smagorinsky_tau<L>(f, rho, m, p.tau, p.smagorinsky);
+    if constexpr (F::les) omega = lbm::cell::smagorinsky_rates<L, F>(f, rho, m, p).omega;
     lbm::cell::relax<L, F>(out, rho, u, omega, p);
     if (covered[cell] >= 0) {
       const auto& cc = coverage.cells()[covered[cell]];

@@ -111,15 +111,19 @@ TEST(Collision, ConservesMassAndAddsForce) {
 }
 
 // Hou et al. (1996) eq. 14 written out: Pi_neq = sum_q c_q c_q (f_q - f_q^eq(rho, u)) with
-// u = m / rho, tau = (tau0 + sqrt(tau0^2 + 18 sqrt2 Cs^2 |Pi_neq| / rho)) / 2; smagorinsky_tau
-// forms rho Pi_neq from the momentum instead. Both on populations far from equilibrium, with
-// the Guo-shifted momentum of a body force, and the TRT rates of tau against Ginzburg's
-// Lambda = (tau - 1/2)(tau- - 1/2).
+// u = m / rho, tau = (tau0 + sqrt(tau0^2 + 18 sqrt2 Cs^2 |Pi_neq| / rho)) / 2; smagorinsky_rates
+// forms rho Pi_neq from the momentum instead and returns the rates of tau. Both on populations
+// far from equilibrium, with the Guo-shifted momentum of a body force; the TRT rates against
+// Ginzburg's Lambda = (tau - 1/2)(tau- - 1/2), the BGK ones equal to the TRT omega.
 template <class L>
 void expect_smagorinsky_matches_definition() {
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> d(0.02, 0.2);
-  const double force[3] = {1e-3, -2e-3, L::D == 3 ? 5e-4 : 0.0}, tau0 = 0.57, cs = 0.16;
+  lbm::Relaxation<double> p;
+  p.tau = 0.57;
+  p.smagorinsky = 0.16;
+  p.magic = 0.21;
+  const double force[3] = {1e-3, -2e-3, L::D == 3 ? 5e-4 : 0.0};
   for (int sample = 0; sample < 20; ++sample) {
     double f[L::Q], feq[L::Q], rho, j[3], m[3], u[3];
     for (double& v : f) v = d(gen);
@@ -134,16 +138,21 @@ void expect_smagorinsky_matches_definition() {
     double norm2 = 0;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) norm2 += pi[a][b] * pi[a][b];
-    const double c = 18 * std::sqrt(2.0) * cs * cs;
-    const double expected = 0.5 * (tau0 + std::sqrt(tau0 * tau0 + c * std::sqrt(norm2) / rho));
-    const double tau = lbm::cell::smagorinsky_tau<L>(f, rho, m, tau0, cs);
-    EXPECT_NEAR(tau, expected, 1e-13 * expected) << L::name << " sample " << sample;
-    EXPECT_GT(tau, tau0 + 1e-4) << "far from equilibrium the eddy viscosity is not small";
-    lbm::Relaxation<double> p;
-    p.magic = 0.21;
-    const auto r = lbm::cell::rates_of_tau<lbm::Features<CollisionModel::trt, true, true>>(tau, p);
-    EXPECT_NEAR((tau - 0.5) * (1 / r.omega_minus - 0.5), p.magic, 1e-14);
+    const double c = 18 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky;
+    const double tau = 0.5 * (p.tau + std::sqrt(p.tau * p.tau + c * std::sqrt(norm2) / rho));
+    EXPECT_GT(tau, p.tau + 1e-4) << "far from equilibrium the eddy viscosity is not small";
+    const auto r = lbm::cell::smagorinsky_rates<L, lbm::Features<CollisionModel::trt, true, true>>(
+        f, rho, m, p);
+    EXPECT_NEAR(1 / r.omega, tau, 1e-13 * tau) << L::name << " sample " << sample;
+    EXPECT_NEAR(r.shift_even, tau - 0.5, 1e-13) << L::name << " sample " << sample;
+    EXPECT_NEAR(r.shift_even * (1 / r.omega_minus - 0.5), p.magic, 1e-14);
     EXPECT_NEAR(r.shift_odd, 1 / r.omega_minus - 0.5, 1e-14);
+    const auto bgk =
+        lbm::cell::smagorinsky_rates<L, lbm::Features<CollisionModel::bgk, true, true>>(f, rho, m,
+                                                                                        p);
+    EXPECT_EQ(bgk.omega, r.omega);
+    EXPECT_EQ(bgk.omega_minus, r.omega);
+    EXPECT_EQ(bgk.shift_odd, r.shift_even);
   }
 }
 
@@ -158,11 +167,14 @@ TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
   double feq[19];
   lbm::cell::equilibrium<lbm::D3Q19>(1.02, u, feq);
   const double m[3] = {1.02 * u[0], 1.02 * u[1], 1.02 * u[2]};
-  EXPECT_DOUBLE_EQ(lbm::cell::smagorinsky_tau<lbm::D3Q19>(feq, 1.02, m, 0.6, 0.17), 0.6);
-  double f[19];
-  for (int q = 0; q < 19; ++q) f[q] = feq[q];
   lbm::Relaxation<double> p;
   p.tau = 0.6;
+  p.smagorinsky = 0.17;
+  using Les = lbm::Features<CollisionModel::bgk, true, false>;
+  const auto rates = lbm::cell::smagorinsky_rates<lbm::D3Q19, Les>(feq, 1.02, m, p);
+  EXPECT_DOUBLE_EQ(rates.omega, 1 / 0.6);
+  double f[19];
+  for (int q = 0; q < 19; ++q) f[q] = feq[q];
   lbm::cell::collide<lbm::D3Q19, lbm::Features<CollisionModel::trt, false, false>>(f, p);
   for (int q = 0; q < 19; ++q) EXPECT_NEAR(f[q], feq[q], 1e-15);
 }

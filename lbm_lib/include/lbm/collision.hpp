@@ -129,50 +129,6 @@ LBM_INLINE void equilibrium(const V& rho, const V* u, V* feq) {
   });
 }
 
-// Smagorinsky effective relaxation time from the non-equilibrium momentum flux,
-// tau_eff = (tau0 + sqrt(tau0^2 + 18 sqrt(2) Cs^2 |Pi_neq| / rho)) / 2 (Hou, Sterling, Chen &
-// Doolen 1996, eq. 14), with Pi_neq = sum_q c_q c_q f_q - (rho cs2 I + rho u u), which equals
-// sum_q c_q c_q (f_q - f_q^eq) for the second-order equilibrium. Takes the momentum m = rho u
-// (momentum()) and forms rho Pi_neq = rho sum_q c_q c_q f_q - cs2 rho^2 I - m m, so that the
-// square roots do not wait for the division 1/rho: |Pi_neq| / rho = |rho Pi_neq| / rho^2.
-// In 2D the z components (zz, xz, yz) vanish and are left out.
-template <class L, class V, class T>
-LBM_INLINE V smagorinsky_tau(const V* f, const V& rho, const V* m, T tau0, T cs) {
-  const V e = empty_sum<V>();
-  V pi[6] = {e, e, e, e, e, e};  // xx yy zz xy xz yz
-  static_for<1, L::Q>([&](auto q) {
-    constexpr int o = L::opp[q];
-    if constexpr (o > q) {  // c_a c_b is even in c: the pair sum, shared with moments()
-      const V pair = f[q] + f[o];
-      add_multiple<L::c[q][0] * L::c[q][0]>(pi[0], pair);
-      add_multiple<L::c[q][1] * L::c[q][1]>(pi[1], pair);
-      add_multiple<L::c[q][2] * L::c[q][2]>(pi[2], pair);
-      add_multiple<L::c[q][0] * L::c[q][1]>(pi[3], pair);
-      add_multiple<L::c[q][0] * L::c[q][2]>(pi[4], pair);
-      add_multiple<L::c[q][1] * L::c[q][2]>(pi[5], pair);
-    }
-  });
-  const V p = T(L::cs2) * rho * rho;  // rho times the equilibrium pressure
-  for (V& component : pi) component *= rho;
-  pi[0] -= p + m[0] * m[0];
-  pi[1] -= p + m[1] * m[1];
-  pi[3] -= m[0] * m[1];
-  V diagonal = pi[0] * pi[0] + pi[1] * pi[1], off_diagonal = pi[3] * pi[3];
-  if constexpr (L::D == 3) {
-    pi[2] -= p + m[2] * m[2];
-    pi[4] -= m[0] * m[2];
-    pi[5] -= m[1] * m[2];
-    diagonal += pi[2] * pi[2];
-    off_diagonal += pi[4] * pi[4];
-    off_diagonal += pi[5] * pi[5];
-  }
-  const V norm = simd::sqrt(diagonal + T(2) * off_diagonal);  // |rho Pi_neq|
-  const T c = T(18) * T(1.4142135623730951) * cs * cs;
-  // times 1/rho, not / rho: the same 1/rho as in velocity(), so one division serves both
-  const V inv_rho = T(1) / rho;
-  return T(0.5) * (tau0 + simd::sqrt(tau0 * tau0 + c * norm * (inv_rho * inv_rho)));
-}
-
 // TRT antisymmetric rate from the symmetric one and the magic parameter,
 // Lambda = (tau+ - 1/2)(tau- - 1/2)  (Ginzburg, Verhaeghe & d'Humieres 2008, eq. 11).
 template <class V, class T>
@@ -188,10 +144,9 @@ struct Rates {
   R omega, omega_minus, shift_even, shift_odd;
 };
 
-// Rates from the relaxation time tau (viscous, or Smagorinsky-corrected): for TRT
-// tau- - 1/2 = Lambda / (tau - 1/2) (Ginzburg et al. 2008, eq. 11), so
-// omega- = 1 / tau- = (tau - 1/2) / (Lambda + (tau - 1/2) / 2): divisions side by side, none
-// waiting for another (with LES they are per pack, on the path to every store).
+// Rates from the relaxation time tau: for TRT tau- - 1/2 = Lambda / (tau - 1/2) (Ginzburg,
+// Verhaeghe & d'Humieres 2008, eq. 11), so omega- = 1 / tau- = (tau - 1/2) / (Lambda + (tau -
+// 1/2) / 2). With LES, smagorinsky_rates() forms the same rates per pack.
 template <class F, class R, class T>
 LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
   Rates<R> r;
@@ -200,6 +155,71 @@ LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
   if constexpr (F::model == CollisionModel::trt) {
     r.shift_odd = p.magic / r.shift_even;
     r.omega_minus = r.shift_even / (p.magic + T(0.5) * r.shift_even);
+  } else {
+    r.omega_minus = r.omega;
+    r.shift_odd = r.shift_even;
+  }
+  return r;
+}
+
+// The rates (as rates_of_tau) of the Smagorinsky relaxation time of one cell (Hou, Sterling,
+// Chen & Doolen 1996, eq. 14), tau = (tau0 + sqrt(tau0^2 + 18 sqrt(2) Cs^2 |Pi_neq| / rho)) / 2,
+// Pi_neq = sum_q c_q c_q f_q - (rho cs2 I + rho u u), which equals sum_q c_q c_q (f_q - f_q^eq)
+// for the second-order equilibrium; m = rho u is the momentum (momentum()).
+// With LES these rates lie on the path from each pack's loads to its stores, two square roots
+// and a division of ~20 cycles each in series, so the steps are arranged for a short chain:
+// - rho Pi_neq = rho (Pi - cs2 rho I) - m m needs no 1/rho, and |Pi_neq| / rho =
+//   |rho Pi_neq| / rho^2 uses the 1/rho of velocity() (one division serves both);
+// - the pair sums f_q + f_opp go into two partial sums per component, as in moments();
+// - after root = sqrt(tau0^2 + ...) only one addition precedes each division:
+//   omega = 2 / (tau0 + root), and with twice_shift = root + tau0 - 1 = 2 (tau - 1/2) for TRT
+//   omega- = 2 twice_shift / (twice_shift + 4 Lambda), tau- - 1/2 = 2 Lambda / twice_shift
+//   (rates_of_tau's formulas).
+// In 2D the z components (zz, xz, yz) vanish and are left out.
+template <class L, class F, class V, class T>
+LBM_INLINE Rates<V> smagorinsky_rates(const V* f, const V& rho, const V* m,
+                                      const Relaxation<T>& p) {
+  const V e = empty_sum<V>();
+  V partial[2][6] = {{e, e, e, e, e, e}, {e, e, e, e, e, e}};  // xx yy zz xy xz yz
+  static_for<1, L::Q>([&](auto q) {
+    constexpr int o = L::opp[q];
+    if constexpr (o > q) {  // c_a c_b is even in c: the pair sum, shared with moments()
+      constexpr int k = (q / 2) % 2;
+      const V pair = f[q] + f[o];
+      add_multiple<L::c[q][0] * L::c[q][0]>(partial[k][0], pair);
+      add_multiple<L::c[q][1] * L::c[q][1]>(partial[k][1], pair);
+      add_multiple<L::c[q][2] * L::c[q][2]>(partial[k][2], pair);
+      add_multiple<L::c[q][0] * L::c[q][1]>(partial[k][3], pair);
+      add_multiple<L::c[q][0] * L::c[q][2]>(partial[k][4], pair);
+      add_multiple<L::c[q][1] * L::c[q][2]>(partial[k][5], pair);
+    }
+  });
+  V pi[6];
+  for (int a = 0; a < 6; ++a) pi[a] = partial[0][a] + partial[1][a];
+  const V cs2_rho = T(L::cs2) * rho;
+  const V xx = (pi[0] - cs2_rho) * rho - m[0] * m[0];
+  const V yy = (pi[1] - cs2_rho) * rho - m[1] * m[1];
+  const V xy = pi[3] * rho - m[0] * m[1];
+  V diagonal = xx * xx + yy * yy, off_diagonal = xy * xy;
+  if constexpr (L::D == 3) {
+    const V zz = (pi[2] - cs2_rho) * rho - m[2] * m[2];
+    const V xz = pi[4] * rho - m[0] * m[2];
+    const V yz = pi[5] * rho - m[1] * m[2];
+    diagonal += zz * zz;
+    off_diagonal += xz * xz + yz * yz;
+  }
+  const V norm = simd::sqrt(diagonal + T(2) * off_diagonal);  // |rho Pi_neq|
+  const V inv_rho = T(1) / rho;
+  const T c = T(18) * T(1.4142135623730951) * p.smagorinsky * p.smagorinsky;
+  const V root = simd::sqrt(p.tau * p.tau + norm * (c * (inv_rho * inv_rho)));
+  const V twice_shift = root + (p.tau - T(1));
+  Rates<V> r;
+  r.omega = T(2) / (p.tau + root);
+  r.shift_even = T(0.5) * twice_shift;
+  if constexpr (F::model == CollisionModel::trt) {
+    r.omega_minus =
+        (T(2) * root + T(2) * (p.tau - T(1))) / (root + (p.tau - T(1) + T(4) * p.magic));
+    r.shift_odd = (T(2) * p.magic) / twice_shift;
   } else {
     r.omega_minus = r.omega;
     r.shift_odd = r.shift_even;
@@ -298,8 +318,7 @@ LBM_INLINE void collide(V* f, const Relaxation<T>& p, const Rates<T>& fixed) {
   if constexpr (F::les) {
     V m[3];
     momentum<F::forcing, L::D>(j, p.force, T(1), m);
-    relax<L, F>(f, rho, u, rates_of_tau<F>(smagorinsky_tau<L>(f, rho, m, p.tau, p.smagorinsky), p),
-                p);
+    relax<L, F>(f, rho, u, smagorinsky_rates<L, F>(f, rho, m, p), p);
   } else
     relax<L, F>(f, rho, u, fixed, p);
 }

@@ -82,9 +82,9 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
   if constexpr (F::les) {
     V m[3];
     cell::momentum<F::forcing, D>(j, p.force, T(1), m);
-    const V tau = cell::smagorinsky_tau<L>(f, rho, m, p.tau, p.smagorinsky);
-    b = solid_weight<W>(solid, tau);
-    covered_rates(cell::rates_of_tau<F>(tau, p));
+    const cell::Rates<V> rates = cell::smagorinsky_rates<L, F>(f, rho, m, p);
+    b = solid_weight<W>(solid, T(0.5) + rates.shift_even);
+    covered_rates(rates);
   } else {
     b = solid;
     covered_rates(fixed);
