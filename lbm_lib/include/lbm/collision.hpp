@@ -264,7 +264,12 @@ LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, const S& sca
 // equilibrium parts; no array of Q equilibria is kept. TRT (Ginzburg et al. 2008) relaxes the
 // even part with omega, the odd part with omega_minus. The Guo term (1 - omega/2) S_q is added
 // as a shift of the equilibrium parts by (tau - 1/2) S_q, since omega (tau - 1/2) = 1 - omega/2
-// (per part for TRT).
+// (per part for TRT). With the rates of the sweep (no LES) TRT is written as
+// f_q' = keep f_q + cross f_opp + omega eq_even + omega- eq_odd, keep = 1 - (omega + omega-)/2,
+// cross = (omega- - omega)/2: 6 operations per pair instead of 10, and GCC no longer spills the
+// D3Q19 pack (21 vector spills per pack before, 2 after; the in-cache TRT sweep +29% -> +6%
+// over BGK). With LES the rates arrive last, so the form with the fewest operations after them
+// is kept.
 template <class L, class F, class V, class T, class R>
 LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
                       const Relaxation<T>& p) {
@@ -274,6 +279,9 @@ LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
     uf = u[0] * p.force[0] + u[1] * p.force[1];
     if constexpr (L::D == 3) uf += u[2] * p.force[2];
   }
+  // TRT written out per pair: f_q' = keep f_q + cross f_opp + omega eq_even + omega- eq_odd.
+  [[maybe_unused]] const R keep = T(1) - T(0.5) * (rates.omega + rates.omega_minus);
+  [[maybe_unused]] const R cross = T(0.5) * (rates.omega_minus - rates.omega);
   static_for<0, L::Q>([&](auto q) {
     constexpr int o = L::opp[q];
     if constexpr (o >= q) {  // each pair (q, opp q) once; q = 0 is its own opposite
@@ -291,11 +299,16 @@ LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
       } else if constexpr (F::model == CollisionModel::bgk) {  // f_q += omega (f_q^eq - f_q)
         f[q] += rates.omega * (eq_even + eq_odd - f[q]);
         f[o] += rates.omega * (eq_even - eq_odd - f[o]);
-      } else {
+      } else if constexpr (F::les) {  // rates per pack: fewest operations after the rates
         const V d_even = rates.omega * (eq_even - T(0.5) * (f[q] + f[o]));
         const V d_odd = rates.omega_minus * (eq_odd - T(0.5) * (f[q] - f[o]));
         f[q] += d_even + d_odd;
         f[o] += d_even - d_odd;
+      } else {  // the same with the rates of the sweep folded into `keep` and `cross`
+        const V even = rates.omega * eq_even, odd = rates.omega_minus * eq_odd;
+        const V fq = f[q], fo = f[o];
+        f[q] = keep * fq + (cross * fo + (even + odd));
+        f[o] = keep * fo + (cross * fq + (even - odd));
       }
     }
   });
