@@ -170,7 +170,6 @@ LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
 // and a division of ~20 cycles each in series, so the steps are arranged for a short chain:
 // - rho Pi_neq = rho (Pi - cs2 rho I) - m m needs no 1/rho, and |Pi_neq| / rho =
 //   |rho Pi_neq| / rho^2 uses the 1/rho of velocity() (one division serves both);
-// - the pair sums f_q + f_opp go into two partial sums per component, as in moments();
 // - after root = sqrt(tau0^2 + ...) only one addition precedes each division:
 //   omega = 2 / (tau0 + root), and with twice_shift = root + tau0 - 1 = 2 (tau - 1/2) for TRT
 //   omega- = 2 twice_shift / (twice_shift + 4 Lambda), tau- - 1/2 = 2 Lambda / twice_shift
@@ -179,23 +178,35 @@ LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
 template <class L, class F, class V, class T>
 LBM_INLINE Rates<V> smagorinsky_rates(const V* f, const V& rho, const V* m,
                                       const Relaxation<T>& p) {
+  // Pi_ab = sum_q c_a c_b f_q from the pair sums f_q + f_opp (even in c; shared with moments()),
+  // grouped by the axes a pair moves along (bit a of g set where c_a != 0): Pi_aa adds up the
+  // groups that hold axis a, Pi_ab (a != b) the signed sums c_a c_b (f_q + f_opp) of the groups
+  // that hold both. D3Q19: 12 additions for the six components.
   const V e = empty_sum<V>();
-  V partial[2][6] = {{e, e, e, e, e, e}, {e, e, e, e, e, e}};  // xx yy zz xy xz yz
+  V axis_group[8], signed_group[8][3];  // signed: xy xz yz
+  for (int g = 0; g < 8; ++g) {
+    axis_group[g] = e;
+    for (int k = 0; k < 3; ++k) signed_group[g][k] = e;
+  }
   static_for<1, L::Q>([&](auto q) {
     constexpr int o = L::opp[q];
-    if constexpr (o > q) {  // c_a c_b is even in c: the pair sum, shared with moments()
-      constexpr int k = (q / 2) % 2;
+    if constexpr (o > q) {
+      constexpr int g = (L::c[q][0] != 0) | (L::c[q][1] != 0) << 1 | (L::c[q][2] != 0) << 2;
       const V pair = f[q] + f[o];
-      add_multiple<L::c[q][0] * L::c[q][0]>(partial[k][0], pair);
-      add_multiple<L::c[q][1] * L::c[q][1]>(partial[k][1], pair);
-      add_multiple<L::c[q][2] * L::c[q][2]>(partial[k][2], pair);
-      add_multiple<L::c[q][0] * L::c[q][1]>(partial[k][3], pair);
-      add_multiple<L::c[q][0] * L::c[q][2]>(partial[k][4], pair);
-      add_multiple<L::c[q][1] * L::c[q][2]>(partial[k][5], pair);
+      axis_group[g] += pair;
+      add_multiple<L::c[q][0] * L::c[q][1]>(signed_group[g][0], pair);
+      add_multiple<L::c[q][0] * L::c[q][2]>(signed_group[g][1], pair);
+      add_multiple<L::c[q][1] * L::c[q][2]>(signed_group[g][2], pair);
     }
   });
-  V pi[6];
-  for (int a = 0; a < 6; ++a) pi[a] = partial[0][a] + partial[1][a];
+  V pi[6] = {e, e, e, e, e, e};  // xx yy zz xy xz yz
+  static_for<1, 8>([&](auto g) {
+    constexpr int both[3] = {3, 5, 6};  // the axis bits of xy, xz, yz
+    for (int a = 0; a < 3; ++a)
+      if (g >> a & 1) pi[a] += axis_group[g];
+    for (int k = 0; k < 3; ++k)
+      if ((g & both[k]) == both[k]) pi[3 + k] += signed_group[g][k];
+  });
   const V cs2_rho = T(L::cs2) * rho;
   const V xx = (pi[0] - cs2_rho) * rho - m[0] * m[0];
   const V yy = (pi[1] - cs2_rho) * rho - m[1] * m[1];
