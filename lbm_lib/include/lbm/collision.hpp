@@ -311,10 +311,15 @@ LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
         f[q] += rates.omega * (eq_even + eq_odd - f[q]);
         f[o] += rates.omega * (eq_even - eq_odd - f[o]);
       } else if constexpr (F::les) {  // rates per pack: fewest operations after the rates
-        const V d_even = rates.omega * (eq_even - T(0.5) * (f[q] + f[o]));
-        const V d_odd = rates.omega_minus * (eq_odd - T(0.5) * (f[q] - f[o]));
-        f[q] += d_even + d_odd;
-        f[o] += d_even - d_odd;
+        // The pair's sum and difference afresh: reusing those of moments() kept 18 of them in
+        // registers through the LES chain (D3Q19 TRT+LES pack: 26 vector spills, 7 now).
+        V fq = f[q], fo = f[o];
+        simd::opaque(fq);
+        simd::opaque(fo);
+        const V d_even = rates.omega * (eq_even - T(0.5) * (fq + fo));
+        const V d_odd = rates.omega_minus * (eq_odd - T(0.5) * (fq - fo));
+        f[q] = fq + (d_even + d_odd);
+        f[o] = fo + (d_even - d_odd);
       } else {  // the same with the rates of the sweep folded into `keep` and `cross`
         const V even = rates.omega * eq_even, odd = rates.omega_minus * eq_odd;
         const V fq = f[q], fo = f[o];

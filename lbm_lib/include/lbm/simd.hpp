@@ -122,6 +122,16 @@ LBM_INLINE V load_once(const T* p) {
   return v;
 }
 
+// Hides where a pack's value came from (an empty asm, as in load_once): expressions of it are
+// then computed afresh instead of reusing equal ones computed earlier, which the compiler
+// would otherwise keep in registers all the way (collision.hpp, relax with LES).
+template <class V>
+LBM_INLINE void opaque(V& v) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) == 64) asm("" : "+v"(v));
+#endif
+}
+
 // Sets lane k of a pack to *p (one masked broadcast; the pack stays in its register).
 template <class V, class T>
 LBM_INLINE void set_lane(V& v, int k, const T* p) {
