@@ -278,9 +278,9 @@ LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, const S& sca
 // (per part for TRT). With the rates of the sweep (no LES) TRT is written as
 // f_q' = keep f_q + cross f_opp + omega eq_even + omega- eq_odd, keep = 1 - (omega + omega-)/2,
 // cross = (omega- - omega)/2: 6 operations per pair instead of 10, and GCC no longer spills the
-// D3Q19 pack (21 vector spills per pack before, 2 after; the in-cache TRT sweep +29% -> +6%
-// over BGK). With LES the rates arrive last, so the form with the fewest operations after them
-// is kept.
+// D3Q19 pack (21 vector spills per pack before, 2 after; the in-cache TRT sweep +28..31% ->
+// +5..9% over BGK). With LES the rates arrive last, so the form with the fewest operations
+// after them is kept.
 template <class L, class F, class V, class T, class R>
 LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
                       const Relaxation<T>& p) {
