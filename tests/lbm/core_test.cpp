@@ -2,6 +2,7 @@
 // kernel against the scalar collision, conservation in a periodic box, guard, units, errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -160,6 +161,64 @@ TEST(Collision, SmagorinskyTimeMatchesItsDefinition) {
   expect_smagorinsky_matches_definition<lbm::D2Q9>();
   expect_smagorinsky_matches_definition<lbm::D3Q19>();
   expect_smagorinsky_matches_definition<lbm::D3Q27>();
+}
+
+// Guo, Zheng & Shi (2002) eq. 20 written out, S_q = w_q [(c_q - u)/cs2 + (c_q.u) c_q/cs2^2] . F,
+// added as (1 - omega/2) S per part (even and odd in c_q, TRT) to the relaxation of f toward
+// f^eq(rho, u), u = (j + F/2) / rho; relax forms it from the shifted equilibrium moments (the
+// sweep's rates) or from the equilibrium form of the Guo moments (LES). On populations far from
+// equilibrium; the force changes f by ~1e-5, the tolerance is 1e-15.
+template <class L, class F>
+void expect_guo_forcing_matches_definition() {
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> d(0.02, 0.2);
+  lbm::Relaxation<double> p;
+  p.tau = 0.63;
+  p.magic = 0.2;
+  p.smagorinsky = 0.14;
+  p.force[0] = 2e-3;
+  p.force[1] = -1e-3;
+  p.force[2] = L::D == 3 ? 1.5e-3 : 0.0;
+  for (int sample = 0; sample < 10; ++sample) {
+    double f[L::Q], collided[L::Q], feq[L::Q], source[L::Q], rho, j[3], m[3], u[3];
+    for (double& v : f) v = d(gen);
+    std::copy(f, f + L::Q, collided);
+    lbm::cell::moments<L>(f, rho, j);
+    lbm::cell::momentum<true, L::D>(j, p.force, 1.0, m);
+    lbm::cell::velocity<true, L::D>(rho, j, p.force, 1.0, u);
+    lbm::cell::equilibrium<L>(rho, u, feq);
+    const auto rates = F::les ? lbm::cell::smagorinsky_rates<L, F>(f, rho, m, p)
+                              : lbm::cell::rates_of_tau<F>(p.tau, p);
+    for (int q = 0; q < L::Q; ++q) {
+      double cu = 0, cf = 0, uf = 0;
+      for (int a = 0; a < L::D; ++a) {
+        cu += L::c[q][a] * u[a];
+        cf += L::c[q][a] * p.force[a];
+        uf += u[a] * p.force[a];
+      }
+      source[q] = L::w[q] * ((cf - uf) / L::cs2 + cu * cf / (L::cs2 * L::cs2));
+    }
+    lbm::cell::collide<L, F>(collided, p);
+    const double omega = rates.omega, omega_minus = rates.omega_minus;
+    for (int q = 0; q < L::Q; ++q) {
+      const int o = L::opp[q];
+      auto even = [&](const double* x) { return 0.5 * (x[q] + x[o]); };
+      auto odd = [&](const double* x) { return 0.5 * (x[q] - x[o]); };
+      const double expected = f[q] - omega * (even(f) - even(feq)) -
+                              omega_minus * (odd(f) - odd(feq)) + (1 - omega / 2) * even(source) +
+                              (1 - omega_minus / 2) * odd(source);
+      EXPECT_NEAR(collided[q], expected, 1e-15) << L::name << " les=" << F::les << " q=" << q;
+    }
+  }
+}
+
+TEST(Collision, GuoForcingMatchesItsDefinition) {
+  using lbm::Features;
+  expect_guo_forcing_matches_definition<lbm::D2Q9, Features<CollisionModel::bgk, false, true>>();
+  expect_guo_forcing_matches_definition<lbm::D2Q9, Features<CollisionModel::trt, true, true>>();
+  expect_guo_forcing_matches_definition<lbm::D3Q19, Features<CollisionModel::bgk, true, true>>();
+  expect_guo_forcing_matches_definition<lbm::D3Q19, Features<CollisionModel::trt, false, true>>();
+  expect_guo_forcing_matches_definition<lbm::D3Q27, Features<CollisionModel::trt, false, true>>();
 }
 
 TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {

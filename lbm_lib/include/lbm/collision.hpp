@@ -250,45 +250,50 @@ LBM_INLINE Rates<V> rates_of_omega(const V& omega, const Relaxation<T>& p) {
   return r;
 }
 
-// Guo forcing source split into its parts even and odd in c_q,
-// S_q = w_q [ (c_q - u)/cs2 + (c_q.u) c_q/cs2^2 ] . F  (Guo, Zheng & Shi 2002, eq. 20):
-// even = w_q/cs2 ((c_q.F)(c_q.u)/cs2 - u.F), odd = w_q/cs2 (c_q.F). Each part is returned
-// times the caller's `scale` (grouped so that a loop-invariant scale folds into constants).
-// The rest direction has even = -w_0/cs2 u.F and odd = 0.
-template <class L, int q, class V, class T, class S, class R>
-LBM_INLINE void guo_source(const V* u, const T* force, const V& uf, const S& scale_even,
-                           const R& scale_odd, V& even, R& odd) {
-  constexpr double inv_cs2 = 1.0 / L::cs2;
-  if constexpr (L::opp[q] == q) {
-    even = (scale_even * T(-L::w[q] * inv_cs2)) * uf;
-    odd = R{};
-  } else {
-    const V cu = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(u);
-    const T cf = dot<L::c[q][0], L::c[q][1], L::c[q][2]>(force);
-    even = (scale_even * T(L::w[q] * inv_cs2)) * (T(inv_cs2) * cf * cu - uf);
-    odd = scale_odd * (T(L::w[q] * inv_cs2) * cf);
-  }
+// Guo forcing (Guo, Zheng & Shi 2002, eq. 20), S_q = w_q [(c_q - u)/cs2 + (c_q.u) c_q/cs2^2] . F,
+// has the form of the equilibrium (equilibrium_of_moments) with the moments
+//   Z_G = -u.F / cs2,   S_G = u F + F u,   V_G = F:
+// S_q = w_q (Z_G + c_q c_q : S_G / (2 cs2^2) + c_q . V_G / cs2). A collision that adds
+// (1 - omega/2) S_q = omega (tau - 1/2) S_q relaxes toward the equilibrium of the moments
+// Z + k+ Z_G, S + k+ S_G, V + k- V_G (k = tau - 1/2 of the even part and of the odd part for
+// TRT; relax, and the IMB's collide_covered). This returns Z_G.
+template <class L, class V, class T>
+LBM_INLINE V guo_density_moment(const V* u, const T* force) {
+  V uf = u[0] * force[0] + u[1] * force[1];
+  if constexpr (L::D == 3) uf += u[2] * force[2];
+  return T(-1.0 / L::cs2) * uf;
 }
 
 // Relaxes pre-collision populations f (in place) toward f^eq(rho, u) with the given rates: BGK
 // or TRT with optional Guo forcing. Works on the pairs (q, opp q) with the even / odd
 // equilibrium parts; no array of Q equilibria is kept. TRT (Ginzburg et al. 2008) relaxes the
-// even part with omega, the odd part with omega_minus. The Guo term (1 - omega/2) S_q is added
-// as a shift of the equilibrium parts by (tau - 1/2) S_q, since omega (tau - 1/2) = 1 - omega/2
-// (per part for TRT). With the rates of the sweep (no LES) TRT is written as
-// f_q' = keep f_q + cross f_opp + omega eq_even + omega- eq_odd, keep = 1 - (omega + omega-)/2,
-// cross = (omega- - omega)/2: 6 operations per pair instead of 10, and GCC no longer spills the
-// D3Q19 pack (21 vector spills per pack before, 2 after; the in-cache TRT sweep +28..31% ->
-// +5..9% over BGK). With LES the rates arrive last, so the form with the fewest operations
-// after them is kept.
+// even part with omega, the odd part with omega_minus.
+// Forcing with the rates of the sweep (no LES): the equilibrium of the moments shifted by the
+// Guo source (guo_density_moment), z = rho base + k+ Z_G, c c : (rho u u + k+ (u F + F u)) =
+// (c.u) (c.w) with w = rho u + 2 k+ F, and c . (rho u + k- F) = c.v: per pair at most two
+// additions beyond the unforced equilibrium instead of the source's own terms (D3Q19 pack
+// BGK+force 497 -> 458 instructions, TRT+force 535 -> 485). With LES the shifts arrive last, so
+// the source parts (the equilibrium form of the Guo moments) are added to the equilibrium parts.
+// TRT with the rates of the sweep is written as f_q' = keep f_q + cross f_opp + omega eq_even +
+// omega- eq_odd, keep = 1 - (omega + omega-)/2, cross = (omega- - omega)/2: 6 operations per
+// pair instead of 10, and GCC no longer spills the D3Q19 pack (21 vector spills per pack before,
+// 2 after; the in-cache TRT sweep +28..31% -> +5..9% over BGK). With LES the rates arrive last,
+// so the form with the fewest operations after them is kept.
 template <class L, class F, class V, class T, class R>
 LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
                       const Relaxation<T>& p) {
   const V base = equilibrium_base<L>(u);
-  V uf{};
-  if constexpr (F::forcing) {
-    uf = u[0] * p.force[0] + u[1] * p.force[1];
-    if constexpr (L::D == 3) uf += u[2] * p.force[2];
+  constexpr bool shifted_moments = F::forcing && !F::les;
+  [[maybe_unused]] V z_guo, z, v[3], w[3];
+  if constexpr (F::forcing) z_guo = guo_density_moment<L>(u, p.force);
+  if constexpr (shifted_moments) {
+    z = rho * base + rates.shift_even * z_guo;
+    const R twice_shift_even = T(2) * rates.shift_even;
+    for (int a = 0; a < 3; ++a) {
+      const V m = a < L::D ? rho * u[a] : V{};
+      v[a] = m + rates.shift_odd * p.force[a];
+      w[a] = m + twice_shift_even * p.force[a];
+    }
   }
   // TRT written out per pair: f_q' = keep f_q + cross f_opp + omega eq_even + omega- eq_odd.
   [[maybe_unused]] const R keep = T(1) - T(0.5) * (rates.omega + rates.omega_minus);
@@ -296,14 +301,21 @@ LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
   static_for<0, L::Q>([&](auto q) {
     constexpr int o = L::opp[q];
     if constexpr (o >= q) {  // each pair (q, opp q) once; q = 0 is its own opposite
+      constexpr int cx = L::c[q][0], cy = L::c[q][1], cz = L::c[q][2];
       V eq_even, eq_odd;
-      equilibrium_parts<L, q>(rho, u, base, eq_even, eq_odd);
-      if constexpr (F::forcing) {
-        V s_even;
-        R s_odd;
-        guo_source<L, q>(u, p.force, uf, rates.shift_even, rates.shift_odd, s_even, s_odd);
-        eq_even += s_even;
-        if constexpr (o != q) eq_odd += s_odd;
+      if constexpr (shifted_moments) {
+        equilibrium_of_moments<L, q>(z, dot<cx, cy, cz>(u) * dot<cx, cy, cz>(w), dot<cx, cy, cz>(v),
+                                     eq_even, eq_odd);
+      } else {
+        equilibrium_parts<L, q>(rho, u, base, eq_even, eq_odd);
+        if constexpr (F::forcing) {  // c c : S_G = 2 (c.u) (c.F), c . V_G = c.F
+          const T cf = dot<cx, cy, cz>(p.force);
+          V source_even, source_odd;
+          equilibrium_of_moments<L, q>(z_guo, dot<cx, cy, cz>(u) * (T(2) * cf), V{} + cf,
+                                       source_even, source_odd);
+          eq_even += rates.shift_even * source_even;
+          eq_odd += rates.shift_odd * source_odd;
+        }
       }
       if constexpr (o == q) {  // the rest population: even part only
         f[q] += rates.omega * (eq_even - f[q]);

@@ -97,12 +97,16 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
     if constexpr (D == 3) trace += m.covariance[2];
     solid_base -= T(0.5 * inv_cs2) * trace;
   }
-  const V z = rho_even * cell::equilibrium_base<L>(u) + rho_solid * solid_base;
+  // With forcing the Guo source's moments (cell::guo_density_moment) times om (tau - 1/2) for
+  // the even part (Z_G, S_G = u F + F u) and om_ (tau_ - 1/2) for the odd part (V_G = F).
+  V z = rho_even * cell::equilibrium_base<L>(u) + rho_solid * solid_base;
+  if constexpr (F::forcing) z += scale_even * cell::guo_density_moment<L>(u, p.force);
   V fluid_u[3], solid_u[3], v[3];
   for (int a = 0; a < D; ++a) {
     fluid_u[a] = rho_even * u[a];
     solid_u[a] = rho_solid * m.m1[a];
     v[a] = rho_odd * u[a] + solid_u[a];
+    if constexpr (F::forcing) v[a] += scale_odd * p.force[a];
   }
   constexpr int first[6] = {0, 1, 2, 0, 0, 1}, second[6] = {0, 1, 2, 1, 2, 2};
   V s[6] = {};
@@ -111,12 +115,8 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
     if (a >= D || c >= D) continue;
     s[k] = fluid_u[a] * u[c] + solid_u[a] * m.m1[c];
     if constexpr (Shared) s[k] += rho_solid * m.covariance[k];
+    if constexpr (F::forcing) s[k] += scale_even * (u[a] * p.force[c] + u[c] * p.force[a]);
     if (a != c) s[k] *= T(2);
-  }
-  V uf{};
-  if constexpr (F::forcing) {
-    uf = u[0] * p.force[0] + u[1] * p.force[1];
-    if constexpr (D == 3) uf += u[2] * p.force[2];
   }
   const V keep_even = T(1) - omega;
   const V half_keep_even = T(0.5) * keep_even;
@@ -134,17 +134,11 @@ LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V
       add_multiple<cy * cz>(ccs, s[5]);
       V even, odd;
       cell::equilibrium_of_moments<L, q>(z, ccs, dot<cx, cy, cz>(v), even, odd);
-      V source_even{}, source_odd{};
-      if constexpr (F::forcing) {
-        cell::guo_source<L, q>(u, p.force, uf, scale_even, scale_odd, source_even, source_odd);
-        even += source_even;
-      }
       if constexpr (o == q) {  // the rest population: even part only, P / 2 = f_q
         out[q] = keep_even * f[q] + even;
       } else {
         even += half_keep_even * (f[q] + f[o]);
         odd += half_keep_odd * (f[q] - f[o]);
-        if constexpr (F::forcing) odd += source_odd;
         out[q] = even + odd;
         out[o] = even - odd;
       }
