@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -81,15 +82,22 @@ void random_cell(std::mt19937& gen, double* f) {
   for (int q = 0; q < L::Q; ++q) f[q] *= 1 + d(gen);
 }
 
+// Relaxation parameters of the per-cell checks.
+lbm::Relaxation<double> relaxation(double tau, double magic, double smagorinsky,
+                                   std::array<double, 3> force = {0, 0, 0}) {
+  lbm::Relaxation<double> p;
+  p.tau = tau;
+  p.magic = magic;
+  p.smagorinsky = smagorinsky;
+  for (int a = 0; a < 3; ++a) p.force[a] = force[a];
+  return p;
+}
+
 // One collision conserves mass and adds exactly F to the momentum.
 template <class L, class F>
 void expect_collision_invariants() {
   std::mt19937 gen(7);
-  lbm::Relaxation<double> p;
-  p.tau = 0.7;
-  p.smagorinsky = 0.15;
-  p.force[0] = 2e-5;
-  p.force[1] = -1e-5;
+  const auto p = relaxation(0.7, 3.0 / 16, 0.15, {2e-5, -1e-5, 0});
   for (int trial = 0; trial < 20; ++trial) {
     double f[L::Q], rho0, j0[3], rho1, j1[3];
     random_cell<L>(gen, f);
@@ -102,14 +110,44 @@ void expect_collision_invariants() {
   }
 }
 
-TEST(Collision, ConservesMassAndAddsForce) {
+// The lattice and feature combinations of the per-cell collision checks below: both models,
+// LES and forcing on and off, the three lattices. `check(lattice, features)` gets tag objects.
+template <class Check>
+void for_collision_variants(Check check) {
   using lbm::Features;
-  expect_collision_invariants<lbm::D2Q9, Features<CollisionModel::bgk, false, false>>();
-  expect_collision_invariants<lbm::D2Q9, Features<CollisionModel::bgk, true, true>>();
-  expect_collision_invariants<lbm::D2Q9, Features<CollisionModel::trt, false, true>>();
-  expect_collision_invariants<lbm::D3Q19, Features<CollisionModel::trt, true, true>>();
-  expect_collision_invariants<lbm::D3Q27, Features<CollisionModel::trt, true, false>>();
+  using M = CollisionModel;
+  check(lbm::D2Q9{}, Features<M::bgk, false, false>{});
+  check(lbm::D2Q9{}, Features<M::bgk, false, true>{});
+  check(lbm::D2Q9{}, Features<M::bgk, true, true>{});
+  check(lbm::D2Q9{}, Features<M::trt, false, true>{});
+  check(lbm::D2Q9{}, Features<M::trt, true, true>{});
+  check(lbm::D3Q19{}, Features<M::bgk, true, true>{});
+  check(lbm::D3Q19{}, Features<M::trt, false, true>{});
+  check(lbm::D3Q19{}, Features<M::trt, true, true>{});
+  check(lbm::D3Q27{}, Features<M::trt, true, false>{});
+  check(lbm::D3Q27{}, Features<M::trt, false, true>{});
 }
+
+TEST(Collision, ConservesMassAndAddsForce) {
+  for_collision_variants([](auto lattice, auto features) {
+    expect_collision_invariants<decltype(lattice), decltype(features)>();
+  });
+}
+
+// A cell far from equilibrium (populations drawn from [0.02, 0.2]) and its moments under a body
+// force: rho, j, the Guo-shifted momentum m and velocity u, and f^eq(rho, u).
+template <class L>
+struct FarCell {
+  double f[L::Q], feq[L::Q], rho, j[3], m[3], u[3];
+  FarCell(std::mt19937& gen, const double* force) {
+    std::uniform_real_distribution<double> d(0.02, 0.2);
+    for (double& v : f) v = d(gen);
+    lbm::cell::moments<L>(f, rho, j);
+    lbm::cell::momentum<true, L::D>(j, force, 1.0, m);
+    lbm::cell::velocity<true, L::D>(rho, j, force, 1.0, u);
+    lbm::cell::equilibrium<L>(rho, u, feq);
+  }
+};
 
 // Hou et al. (1996) eq. 14 written out: Pi_neq = sum_q c_q c_q (f_q - f_q^eq(rho, u)) with
 // u = m / rho, tau = (tau0 + sqrt(tau0^2 + 18 sqrt2 Cs^2 |Pi_neq| / rho)) / 2; smagorinsky_rates
@@ -119,19 +157,11 @@ TEST(Collision, ConservesMassAndAddsForce) {
 template <class L>
 void expect_smagorinsky_matches_definition() {
   std::mt19937 gen(3);
-  std::uniform_real_distribution<double> d(0.02, 0.2);
-  lbm::Relaxation<double> p;
-  p.tau = 0.57;
-  p.smagorinsky = 0.16;
-  p.magic = 0.21;
+  const auto p = relaxation(0.57, 0.21, 0.16);
   const double force[3] = {1e-3, -2e-3, L::D == 3 ? 5e-4 : 0.0};
   for (int sample = 0; sample < 20; ++sample) {
-    double f[L::Q], feq[L::Q], rho, j[3], m[3], u[3];
-    for (double& v : f) v = d(gen);
-    lbm::cell::moments<L>(f, rho, j);
-    lbm::cell::momentum<true, L::D>(j, force, 1.0, m);
-    lbm::cell::velocity<true, L::D>(rho, j, force, 1.0, u);
-    lbm::cell::equilibrium<L>(rho, u, feq);
+    const FarCell<L> cell(gen, force);
+    const double *f = cell.f, *feq = cell.feq, rho = cell.rho, *m = cell.m;
     double pi[3][3] = {};
     for (int q = 0; q < L::Q; ++q)
       for (int a = 0; a < 3; ++a)
@@ -171,23 +201,13 @@ TEST(Collision, SmagorinskyTimeMatchesItsDefinition) {
 template <class L, class F>
 void expect_guo_forcing_matches_definition() {
   std::mt19937 gen(5);
-  std::uniform_real_distribution<double> d(0.02, 0.2);
-  lbm::Relaxation<double> p;
-  p.tau = 0.63;
-  p.magic = 0.2;
-  p.smagorinsky = 0.14;
-  p.force[0] = 2e-3;
-  p.force[1] = -1e-3;
-  p.force[2] = L::D == 3 ? 1.5e-3 : 0.0;
+  const auto p = relaxation(0.63, 0.2, 0.14, {2e-3, -1e-3, L::D == 3 ? 1.5e-3 : 0.0});
   for (int sample = 0; sample < 10; ++sample) {
-    double f[L::Q], collided[L::Q], feq[L::Q], source[L::Q], rho, j[3], m[3], u[3];
-    for (double& v : f) v = d(gen);
+    const FarCell<L> cell(gen, p.force);
+    const double *f = cell.f, *feq = cell.feq, *u = cell.u;
+    double collided[L::Q], source[L::Q];
     std::copy(f, f + L::Q, collided);
-    lbm::cell::moments<L>(f, rho, j);
-    lbm::cell::momentum<true, L::D>(j, p.force, 1.0, m);
-    lbm::cell::velocity<true, L::D>(rho, j, p.force, 1.0, u);
-    lbm::cell::equilibrium<L>(rho, u, feq);
-    const auto rates = F::les ? lbm::cell::smagorinsky_rates<L, F>(f, rho, m, p)
+    const auto rates = F::les ? lbm::cell::smagorinsky_rates<L, F>(f, cell.rho, cell.m, p)
                               : lbm::cell::rates_of_tau<F>(p.tau, p);
     for (int q = 0; q < L::Q; ++q) {
       double cu = 0, cf = 0, uf = 0;
@@ -213,12 +233,10 @@ void expect_guo_forcing_matches_definition() {
 }
 
 TEST(Collision, GuoForcingMatchesItsDefinition) {
-  using lbm::Features;
-  expect_guo_forcing_matches_definition<lbm::D2Q9, Features<CollisionModel::bgk, false, true>>();
-  expect_guo_forcing_matches_definition<lbm::D2Q9, Features<CollisionModel::trt, true, true>>();
-  expect_guo_forcing_matches_definition<lbm::D3Q19, Features<CollisionModel::bgk, true, true>>();
-  expect_guo_forcing_matches_definition<lbm::D3Q19, Features<CollisionModel::trt, false, true>>();
-  expect_guo_forcing_matches_definition<lbm::D3Q27, Features<CollisionModel::trt, false, true>>();
+  for_collision_variants([](auto lattice, auto features) {
+    using F = decltype(features);
+    if constexpr (F::forcing) expect_guo_forcing_matches_definition<decltype(lattice), F>();
+  });
 }
 
 TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
@@ -226,9 +244,7 @@ TEST(Collision, EquilibriumIsFixedPointAndSmagorinskyOffThere) {
   double feq[19];
   lbm::cell::equilibrium<lbm::D3Q19>(1.02, u, feq);
   const double m[3] = {1.02 * u[0], 1.02 * u[1], 1.02 * u[2]};
-  lbm::Relaxation<double> p;
-  p.tau = 0.6;
-  p.smagorinsky = 0.17;
+  const auto p = relaxation(0.6, 3.0 / 16, 0.17);
   using Les = lbm::Features<CollisionModel::bgk, true, false>;
   const auto rates = lbm::cell::smagorinsky_rates<lbm::D3Q19, Les>(feq, 1.02, m, p);
   EXPECT_DOUBLE_EQ(rates.omega, 1 / 0.6);
