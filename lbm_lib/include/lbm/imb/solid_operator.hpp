@@ -59,7 +59,8 @@ struct SolidMoments {
 // equilibrium of the weighted moments
 //   Z = (om - B) rho (1 - u.u / (2 cs2)) + B rho (1 - (m1.m1 + tr C) / (2 cs2)),
 //   S = (om - B) rho u u + B rho (m1 m1 + C),   V = (om_ + B) rho u + B rho m1,
-// the share mean <.> entering through the share moments m1 and C (SolidMoments).
+// the share mean <.> entering through the share moments m1 and C (SolidMoments); with forcing
+// G is the equilibrium of the Guo moments (cell::guo_density_moment), added to Z, S and V.
 template <class L, class F, Weighting W, bool Shared, class V, class T>
 LBM_INLINE void collide_covered(const V* f, const V& solid, const SolidMoments<V>& m,
                                 const Relaxation<T>& p, const cell::Rates<T>& fixed, V* out, V& b,
