@@ -108,7 +108,18 @@ LBM_INLINE V load(const T* p) {
   return v;
 }
 
-// Loads a pack once into a register: an empty asm hides where the value came from, so the
+// Hides where a pack's value came from (an empty asm): expressions of it are then computed
+// afresh instead of reusing equal ones computed earlier, which the compiler would otherwise
+// keep in registers all the way (collision.hpp, relax with LES), and a load of it is not
+// folded into its uses (load_once).
+template <class V>
+LBM_INLINE void opaque(V& v) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) == 64) asm("" : "+v"(v));
+#endif
+}
+
+// Loads a pack once into a register: opaque() hides where the value came from, so the
 // compiler cannot fold the load again into each arithmetic use as a memory operand. GCC 12
 // does that under register pressure, and an unaligned pack that crosses a cache line (every
 // pull with c_x != 0) costs far more per load than the arithmetic: one version of the D2Q9
@@ -116,20 +127,8 @@ LBM_INLINE V load(const T* p) {
 template <class V, class T>
 LBM_INLINE V load_once(const T* p) {
   V v = load<V>(p);
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) == 64) asm("" : "+v"(v));
-#endif
+  opaque(v);
   return v;
-}
-
-// Hides where a pack's value came from (an empty asm, as in load_once): expressions of it are
-// then computed afresh instead of reusing equal ones computed earlier, which the compiler
-// would otherwise keep in registers all the way (collision.hpp, relax with LES).
-template <class V>
-LBM_INLINE void opaque(V& v) {
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) == 64) asm("" : "+v"(v));
-#endif
 }
 
 // Sets lane k of a pack to *p (one masked broadcast; the pack stays in its register).
