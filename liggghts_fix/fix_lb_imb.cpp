@@ -7,6 +7,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -24,6 +26,7 @@
 #include "lbm/units.hpp"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "region.h"
 #include "style_args.h"
 #include "update.h"
@@ -35,6 +38,8 @@ namespace {
 
 constexpr int kHydroValues = 6;  // force x y z, torque x y z
 constexpr double kMaxMach = 0.3;
+constexpr double kMaxTau = 1000.0;           // beyond it BGK/TRT no longer relax meaningfully
+constexpr long kMaxCellsPerAxis = 1L << 30;  // lattice indices are int per axis
 const char* const kFaceNames[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 
 // Global vector layout (doc/fix_lb_imb.txt): fixed entries, then two per source.
@@ -94,7 +99,7 @@ FixLbImb::~FixLbImb() {
 }
 
 int FixLbImb::setmask() {
-  return POST_FORCE;
+  return POST_FORCE | POST_RUN;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -119,38 +124,48 @@ void FixLbImb::parse(int narg, char** arg) {
     } else if (!std::strcmp(key, "dt_lb")) {
       s_.dt_lb = args.greater("dt_lb", 0);
     } else if (!std::strcmp(key, "collision")) {
-      s_.collision = args.choice("collision", "bgk|trt");
+      s_.collision = args.choice<lbm::CollisionModel>(
+          "collision", {{"bgk", lbm::CollisionModel::bgk}, {"trt", lbm::CollisionModel::trt}});
       if (args.accept("magic")) s_.magic = args.greater("magic", 0);
     } else if (!std::strcmp(key, "les")) {
       s_.les_cs = args.in_range("les Cs", 0, 1);
     } else if (!std::strcmp(key, "weighting")) {
-      s_.weighting_b2 = args.choice("weighting", "b1|b2") == 1;
+      s_.weighting = args.choice<lbm::imb::Weighting>(
+          "weighting",
+          {{"b1", lbm::imb::Weighting::fraction}, {"b2", lbm::imb::Weighting::noble_torczynski}});
     } else if (!std::strcmp(key, "substeps")) {
       s_.substeps = args.accept("auto") ? 0 : args.integer_at_least("substeps", 1);
     } else if (!std::strcmp(key, "bc")) {
-      const int face = args.choice("bc face", "xlo|xhi|ylo|yhi|zlo|zhi");
+      using B = lbm::BoundaryType;
+      const int face = args.choice<int>(
+          "bc face", {{"xlo", 0}, {"xhi", 1}, {"ylo", 2}, {"yhi", 3}, {"zlo", 4}, {"zhi", 5}});
       Face& f = s_.faces[face];
-      f.type = args.choice("bc type", "periodic|wall|velocity|pressure|outflow");
-      if (f.type == int(lbm::BoundaryType::velocity))
+      f.given = true;
+      f.type = args.choice<B>("bc type", {{"periodic", B::periodic},
+                                          {"wall", B::wall},
+                                          {"velocity", B::velocity},
+                                          {"pressure", B::pressure},
+                                          {"outflow", B::outflow}});
+      if (f.type == B::velocity)
         for (double& v : f.value) v = args.number("bc velocity component");
-      if (f.type == int(lbm::BoundaryType::pressure)) f.value[0] = args.number("bc pressure");
+      if (f.type == B::pressure) f.value[0] = args.number("bc pressure");
     } else if (!std::strcmp(key, "force")) {
       for (double& g : s_.body_acceleration) g = args.number("force component");
     } else if (!std::strcmp(key, "buoyancy")) {
-      s_.buoyancy = args.choice("buoyancy", "no|yes") == 1;
+      s_.buoyancy = args.yes_no("buoyancy");
     } else if (!std::strcmp(key, "source")) {
       Source src;
       src.region = args.word("source region-ID");
       if (domain->find_region(src.region.c_str()) < 0)
         args.fail("source region %s does not exist", src.region.c_str());
-      src.pressure = args.choice("source kind", "pressure|rate") == 0;
+      src.pressure = args.choice<bool>("source kind", {{"pressure", true}, {"rate", false}});
       src.value = src.pressure ? args.number("source pressure") : args.number("source rate");
       if (src.pressure && args.accept("ramp")) src.ramp = args.at_least("source ramp", 0);
       s_.sources.push_back(src);
     } else if (!std::strcmp(key, "radius_scale")) {
       s_.radius_scale = args.in_range("radius_scale", 0.1, 1.0);
     } else if (!std::strcmp(key, "init")) {
-      if (args.choice("init", "velocity|pressure") == 0) {
+      if (args.choice<bool>("init", {{"velocity", true}, {"pressure", false}})) {
         for (double& v : s_.init_velocity) v = args.number("init velocity component");
       } else {
         s_.init_pressure = args.number("init pressure");
@@ -179,7 +194,7 @@ void FixLbImb::parse(int narg, char** arg) {
     args.fail("dx, nu and rho are required (missing:%s%s%s)", have_dx ? "" : " dx",
               have_nu ? "" : " nu", have_rho ? "" : " rho");
   if ((s_.tau > 0) == (s_.dt_lb > 0)) args.fail("give exactly one of tau and dt_lb");
-  if (domain->dimension == 2 && (s_.faces[4].type > 0 || s_.faces[5].type > 0))
+  if (domain->dimension == 2 && (s_.faces[4].given || s_.faces[5].given))
     args.fail("in 2D the z faces are periodic (bc zlo/zhi must not be set)");
 }
 
@@ -192,21 +207,72 @@ void FixLbImb::init() {
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix lb/imb needs ghost atom velocities: add 'communicate single vel yes'");
   if (domain->triclinic) error->all(FLERR, "Fix lb/imb does not support triclinic boxes");
+  if (domain->nonperiodic == 2)
+    error->all(FLERR,
+               "Fix lb/imb needs a box of fixed size: use boundary f or p, not shrink-wrapped "
+               "(s or m), on every axis");
 
+  char msg[512];
   try {
     units_ = std::make_unique<lbm::Units>(
         s_.tau > 0 ? lbm::Units::from_tau(s_.dx, s_.nu, s_.rho, s_.tau)
                    : lbm::Units::from_time_step(s_.dx, s_.nu, s_.rho, s_.dt_lb));
   } catch (const std::exception& e) {
-    char msg[512];
     std::snprintf(msg, sizeof msg, "Illegal fix lb/imb command: %s", e.what());
     error->all(FLERR, msg);
   }
 
+  // The lattice: whole cells along every axis (one layer in 2D).
+  for (int a = 0; a < domain->dimension; ++a) {
+    const long n = whole_cells(domain->prd[a], s_.dx);
+    if (n < 1) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: box length %.9g along %c is not a whole number of cells of "
+                    "dx = %.9g (%.9g cells): change dx or the box",
+                    domain->prd[a], "xyz"[a], s_.dx, domain->prd[a] / s_.dx);
+      error->all(FLERR, msg);
+    }
+    if (n > kMaxCellsPerAxis) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: box length %.9g along %c is %.6g cells of dx = %.9g, more than "
+                    "%ld: increase dx",
+                    domain->prd[a], "xyz"[a], domain -> prd[a] / s_.dx, s_.dx, kMaxCellsPerAxis);
+      error->all(FLERR, msg);
+    }
+    if (n < comm->procgrid[a]) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: %ld cells along %c cannot be split over %d processors", n,
+                    "xyz"[a], comm -> procgrid[a]);
+      error->all(FLERR, msg);
+    }
+    cells_[a] = int(n);
+  }
+  if (domain->dimension == 2) cells_[2] = 1;
+  // The populations must fit in memory (one buffer of Q doubles per cell, spread over ranks).
+  const double q = domain->dimension == 2 ? 9 : 19;
+  const double bytes_per_rank =
+      double(cells_[0]) * cells_[1] * cells_[2] * q * sizeof(double) / comm->nprocs;
+  const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0 && bytes_per_rank > memory) {
+    std::snprintf(msg, sizeof msg,
+                  "Fix lb/imb: the lattice of %d x %d x %d cells needs %.3g GiB per rank, more "
+                  "than the %.3g GiB of this machine: increase dx or use more ranks",
+                  cells_[0], cells_[1], cells_[2], bytes_per_rank / 1073741824.0,
+                  memory / 1073741824.0);
+    error->all(FLERR, msg);
+  }
+
+  if (units_->tau() > kMaxTau) {
+    std::snprintf(msg, sizeof msg,
+                  "Illegal fix lb/imb command: tau = %.6g from nu = %g, dx = %g, dt_lb = %g "
+                  "exceeds %g: the collision no longer relaxes towards equilibrium; use a smaller "
+                  "dt_lb or a larger dx",
+                  units_->tau(), s_.nu, s_.dx, units_->dt(), kMaxTau);
+    error->all(FLERR, msg);
+  }
   // LB steps must tile DEM steps exactly: dt_lb = substeps * dt.
   const double ratio = units_->dt() / update->dt;
   const long whole = std::lround(ratio);
-  char msg[512];
   if (s_.substeps == 0) {
     if (whole < 1 || std::fabs(ratio - double(whole)) > 1e-6 * ratio) {
       std::snprintf(msg, sizeof msg,
@@ -227,27 +293,20 @@ void FixLbImb::init() {
     }
   }
 
-  // The lattice: whole cells along every axis (one layer in 2D).
-  for (int a = 0; a < domain->dimension; ++a) {
-    const long n = whole_cells(domain->prd[a], s_.dx);
-    if (n < 1) {
-      std::snprintf(msg, sizeof msg,
-                    "Fix lb/imb: box length %.9g along %c is not a whole number of cells of "
-                    "dx = %.9g (%.9g cells): change dx or the box",
-                    domain->prd[a], "xyz"[a], s_.dx, domain->prd[a] / s_.dx);
-      error->all(FLERR, msg);
+  if (!fluid_) {
+    body_force_lattice_ = body_force();
+    create_fluid();
+    for (int a = 0; a < 3; ++a) {
+      created_boxlo_[a] = domain->boxlo[a];
+      created_prd_[a] = domain->prd[a];
     }
-    if (n < comm->procgrid[a]) {
-      std::snprintf(msg, sizeof msg,
-                    "Fix lb/imb: %ld cells along %c cannot be split over %d processors", n,
-                    "xyz"[a], comm -> procgrid[a]);
-      error->all(FLERR, msg);
-    }
-    cells_[a] = int(n);
   }
-  if (domain->dimension == 2) cells_[2] = 1;
+}
 
-  // Body force on the fluid: `force`, plus gravity when buoyancy is on.
+// Body force density on the fluid in lattice units: `force`, plus the gravity of every fix
+// gravity when buoyancy is on. Read at each run's setup, after every fix's init, so the fluid
+// follows gravity defined after this fix, changed or removed between runs.
+std::array<double, 3> FixLbImb::body_force() const {
   double g[3] = {s_.body_acceleration[0], s_.body_acceleration[1], s_.body_acceleration[2]};
   if (s_.buoyancy) {
     for (int i = 0; i < modify->nfix; ++i)
@@ -257,10 +316,9 @@ void FixLbImb::init() {
         for (int a = 0; a < 3; ++a) g[a] += grav[a];
       }
   }
-  for (int a = 0; a < 3; ++a) body_force_lattice_[a] = units_->to_lattice_acceleration(g[a]);
-  if (domain->dimension == 2) body_force_lattice_[2] = 0;
-
-  if (!fluid_) create_fluid();
+  std::array<double, 3> lattice{};
+  for (int a = 0; a < domain->dimension; ++a) lattice[a] = units_->to_lattice_acceleration(g[a]);
+  return lattice;
 }
 
 void FixLbImb::create_fluid() {
@@ -286,10 +344,9 @@ void FixLbImb::create_fluid() {
           cells_[a], std::vector<double>(split[a] + 1, split[a] + grid[a]));
     for (int side = 0; side < 2; ++side) {
       const Face& f = s_.faces[2 * a + side];
-      const int type =
-          f.type >= 0 ? f.type
-                      : int(periodic[a] ? lbm::BoundaryType::periodic : lbm::BoundaryType::wall);
-      if ((type == int(lbm::BoundaryType::periodic)) != periodic[a]) {
+      const lbm::BoundaryType type =
+          f.given ? f.type : (periodic[a] ? lbm::BoundaryType::periodic : lbm::BoundaryType::wall);
+      if ((type == lbm::BoundaryType::periodic) != periodic[a]) {
         char msg[256];
         std::snprintf(msg, sizeof msg,
                       "Illegal fix lb/imb command: bc %s %s does not match the box, which is %s "
@@ -299,7 +356,7 @@ void FixLbImb::create_fluid() {
         error->all(FLERR, msg);
       }
       lbm::FaceSpec& spec = faces[2 * a + side];
-      spec.type = lbm::BoundaryType(type);
+      spec.type = type;
       for (int c = 0; c < 3; ++c) spec.velocity[c] = units_->to_lattice_velocity(f.value[c]);
       if (spec.type == lbm::BoundaryType::pressure)
         spec.density = units_->to_lattice_density(f.value[0]);
@@ -309,14 +366,13 @@ void FixLbImb::create_fluid() {
   lbm::CoupledFluidSetup setup;
   setup.dimension = domain->dimension;
   setup.fluid.tau = units_->tau();
-  setup.fluid.collision = lbm::CollisionModel(s_.collision);
+  setup.fluid.collision = s_.collision;
   setup.fluid.magic = s_.magic;
   setup.fluid.smagorinsky = s_.les_cs;
-  for (int a = 0; a < 3; ++a) setup.fluid.force[a] = body_force_lattice_[a];
+  setup.fluid.force = body_force_lattice_;
   setup.fluid.guard_interval = 0;  // the fix runs the guard itself, every `guard` LB steps
   setup.faces = faces;
-  setup.weighting =
-      s_.weighting_b2 ? lbm::imb::Weighting::noble_torczynski : lbm::imb::Weighting::fraction;
+  setup.weighting = s_.weighting;
   setup.initial_density = units_->to_lattice_density(s_.init_pressure);
   for (int a = 0; a < 3; ++a)
     setup.initial_velocity[a] = units_->to_lattice_velocity(s_.init_velocity[a]);
@@ -343,7 +399,6 @@ void FixLbImb::create_fluid() {
     std::snprintf(msg, sizeof msg, "Fix lb/imb: %s", e.what());
     error->all(FLERR, msg);
   }
-  build_sources();
   print_setup_table();
 }
 
@@ -363,25 +418,93 @@ void FixLbImb::print_setup_table() {
     std::fprintf(out, "  lattice    %s, %d x %d x %d = %.0f cells, dx = %g\n",
                  fluid_->lattice_name(), cells_[0], cells_[1], cells_[2], cells, s_.dx);
     std::fprintf(out, "  collision  %s%s, tau = %.6g, nu = %g, rho = %g\n",
-                 s_.collision ? "TRT" : "BGK", s_.les_cs > 0 ? " + Smagorinsky LES" : "",
-                 units_->tau(), s_.nu, s_.rho);
+                 s_.collision == lbm::CollisionModel::trt ? "TRT" : "BGK",
+                 s_.les_cs > 0 ? " + Smagorinsky LES" : "", units_->tau(), s_.nu, s_.rho);
     std::fprintf(out, "  time       dt_lb = %.6g, substeps = %d DEM steps per LB step\n",
                  units_->dt(), substeps_);
     std::fprintf(out, "  estimates  Ma = %.3g, Re = %.3g (boundary speed %g over box length %g)\n",
                  units_->mach(u_max), units_->reynolds(u_max, length), u_max, length);
     std::fprintf(out, "  memory     %.1f MB populations\n", bytes / 1048576.0);
-    for (const auto& w : units_->warnings(u_max, s_.collision != 0 || s_.les_cs > 0))
+    for (const auto& w :
+         units_->warnings(u_max, s_.collision == lbm::CollisionModel::trt || s_.les_cs > 0))
       std::fprintf(out, "  WARNING    %s\n", w.c_str());
   }
 }
 
 void FixLbImb::setup(int) {
   check_run_state();
+  const std::array<double, 3> force = body_force();
+  if (force != body_force_lattice_) {
+    body_force_lattice_ = force;
+    fluid_->set_body_force(force);
+  }
+  build_sources();
+  checked_step_ = -1;
+  times_ = {};
+  fluid_->set_timing(true);
+  fluid_->reset_step_times();
+  run_start_ = MPI_Wtime();
   add_held_forces();
 }
 
-// Errors that depend on the atoms: run at every setup.
+// The guard at the end of every run, so a run never ends on an unchecked fluid; then where the
+// run's time went.
+void FixLbImb::post_run() {
+  if (checked_step_ != lb_steps_) check_fluid();
+  print_time_split(MPI_Wtime() - run_start_);
+}
+
+// The fix's time by part, averaged over the ranks, as seconds, % of the fix's time and % of the
+// run's wall time (setup to the end of the run).
+void FixLbImb::print_time_split(double run_seconds) {
+  const lbm::CoupledFluid::StepTimes lattice = fluid_->step_times();
+  double parts[9] = {lattice.bulk,
+                     lattice.immersed_boundary,
+                     times_.mapping,
+                     times_.exchange,
+                     lattice.halo_and_boundaries,
+                     lattice.sources,
+                     times_.guard,
+                     times_.output,
+                     run_seconds};
+  double mean[9];
+  MPI_Allreduce(parts, mean, 9, MPI_DOUBLE, MPI_SUM, world);
+  for (double& m : mean) m /= comm->nprocs;
+  if (comm->me != 0) return;
+  static const char* const names[8] = {
+      "bulk LB sweep",       "IMB sweep", "mapping grains", "exchange with DEM",
+      "boundaries and halo", "sources",   "guard",          "output (VTK, checkpoint)"};
+  double fix_total = 0;
+  for (int k = 0; k < 8; ++k) fix_total += mean[k];
+  const double run = mean[8];
+  auto percent = [](double part, double whole) { return whole > 0 ? 100.0 * part / whole : 0.0; };
+  for (FILE* out : {screen, logfile}) {
+    if (!out) continue;
+    std::fprintf(out, "fix lb/imb %s time split (mean over %d rank(s), %ld LB steps):\n", id,
+                 comm->nprocs, lb_steps_);
+    std::fprintf(out, "  %-26s %10s %7s %7s\n", "part", "seconds", "% fix", "% run");
+    for (int k = 0; k < 8; ++k)
+      std::fprintf(out, "  %-26s %10.4g %7.2f %7.2f\n", names[k], mean[k],
+                   percent(mean[k], fix_total), percent(mean[k], run));
+    std::fprintf(out, "  %-26s %10.4g %7.2f %7.2f\n", "fix lb/imb total", fix_total, 100.0,
+                 percent(fix_total, run));
+    std::fprintf(out, "  %-26s %10.4g %7s %7.2f\n", "run (wall)", run, "", 100.0);
+  }
+}
+
+// Errors that depend on the box and the atoms: run at every setup.
 void FixLbImb::check_run_state() {
+  for (int a = 0; a < domain->dimension; ++a)
+    if (domain->boxlo[a] != created_boxlo_[a] || domain->prd[a] != created_prd_[a]) {
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: the box changed along %c since the lattice was made (%.9g to "
+                    "%.9g, now %.9g to %.9g): the lattice cannot follow change_box; unfix %s and "
+                    "define it again (restart its fluid from a checkpoint if needed)",
+                    "xyz"[a], created_boxlo_[a], created_boxlo_[a] + created_prd_[a],
+                    domain->boxlo[a], domain->boxhi[a], id);
+      error->all(FLERR, msg);
+    }
   double rmin = 1e300, rmax = 0;
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit) {
@@ -392,6 +515,15 @@ void FixLbImb::check_run_state() {
   MPI_Allreduce(&rmin, &all_min, 1, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&rmax, &all_max, 1, MPI_DOUBLE, MPI_MAX, world);
   if (all_max == 0) return;  // no grains (yet)
+  for (int a = 0; a < domain->dimension; ++a)
+    if (2.0 * all_max * s_.radius_scale > domain->prd[a]) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: largest grain diameter %g (x radius_scale %g) exceeds the box "
+                    "length %g along %c",
+                    2.0 * all_max, s_.radius_scale, domain->prd[a], "xyz"[a]);
+      error->all(FLERR, msg);
+    }
   const double r_min_cells = all_min * s_.radius_scale / s_.dx;
   if (r_min_cells < 2.0) {
     char msg[256];
@@ -425,20 +557,37 @@ void FixLbImb::check_run_state() {
 
 void FixLbImb::post_force(int) {
   if (update->ntimestep % substeps_ == 0) lattice_step();
+  double t = MPI_Wtime();
+  // Thermo prints the fluid: check it first, so no garbage is printed.
+  if (update->ntimestep == output->next_thermo && checked_step_ != lb_steps_) check_fluid();
+  lap(t, times_.guard);
   add_held_forces();
+  lap(t, times_.exchange);
   if (s_.vtk_every > 0 && update->ntimestep % s_.vtk_every == 0) write_vtk();
   if (s_.checkpoint_every > 0 && update->ntimestep % s_.checkpoint_every == 0)
     write_checkpoint(checkpoint_name(s_.checkpoint_file));
+  lap(t, times_.output);
+}
+
+// Adds the time since `since` to `bucket` and restarts the lap.
+void FixLbImb::lap(double& since, double& bucket) {
+  const double now = MPI_Wtime();
+  bucket += now - since;
+  since = now;
 }
 
 // One LB step: grains -> lattice, fluid step, IMB loads -> per-atom held forces. Ranks map the
 // cells they own; ghost grains' partial loads are summed into their owners.
 void FixLbImb::lattice_step() {
+  double t = MPI_Wtime();
   update_source_values();
   map_grains();
+  lap(t, times_.mapping);
   fluid_->step();
   ++lb_steps_;
+  t = MPI_Wtime();  // the fluid times its own parts
   if (lb_steps_ % s_.guard_every == 0) check_fluid();
+  lap(t, times_.guard);
 
   const int all = atom->nlocal + atom->nghost;
   for (int i = 0; i < all; ++i) std::fill(hydro_[i], hydro_[i] + kHydroValues, 0.0);
@@ -455,6 +604,7 @@ void FixLbImb::lattice_step() {
     }
   }
   comm->reverse_comm_fix(this);
+  lap(t, times_.exchange);
 }
 
 // Every grain of the group once (its owned copy, or one ghost copy: atom->map), in lattice
@@ -467,6 +617,17 @@ void FixLbImb::map_grains() {
   grain_atom_.clear();
   for (int i = 0; i < all; ++i) {
     if (!(atom->mask[i] & groupbit) || atom->map(atom->tag[i]) != i) continue;
+    for (int a = 0; a < domain->dimension; ++a)
+      if (!domain->periodicity[a] &&
+          (atom->x[i][a] < domain->boxlo[a] || atom->x[i][a] > domain->boxhi[a])) {
+        char msg[256];
+        std::snprintf(msg, sizeof msg,
+                      "Fix lb/imb: grain %d at %c = %g is outside the lattice [%g, %g] (pushed "
+                      "through a wall?): reduce the time step or check the walls' stiffness",
+                      atom->tag[i], "xyz"[a], atom -> x[i][a], domain -> boxlo[a],
+                      domain -> boxhi[a]);
+        error->one(FLERR, msg);
+      }
     lbm::imb::Particle p;
     p.id = atom->tag[i];
     for (int a = 0; a < domain->dimension; ++a) {
@@ -487,11 +648,22 @@ void FixLbImb::map_grains() {
   }
 }
 
-// Every `guard` LB steps: the Mach number, then NaN/Inf and runaway velocities (lbm's guard).
-// Either stops the run with a last VTK dump.
+// The guard, every `guard` LB steps, at thermo output and at the end of a run: one pass finds
+// NaN, a density far from the reference or a runaway speed (lbm's guard), then the Mach number
+// of the fastest cell is checked. Either stops the run with a last VTK dump.
 void FixLbImb::check_fluid() {
   char msg[1024];
-  const double mach = units_->mach(fluid_->max_speed() * units_->velocity_factor());
+  checked_step_ = lb_steps_;
+  double fastest = 0;
+  try {
+    fastest = fluid_->check_stability();
+  } catch (const std::exception& e) {
+    if (vtk_) write_vtk();
+    std::snprintf(msg, sizeof msg, "Fix lb/imb: %s (LB step %ld, DEM step " BIGINT_FORMAT ")",
+                  e.what(), lb_steps_, update->ntimestep);
+    error->all(FLERR, msg);
+  }
+  const double mach = units_->mach(fastest * units_->velocity_factor());
   if (mach > kMaxMach) {
     if (vtk_) write_vtk();
     std::snprintf(
@@ -500,20 +672,6 @@ void FixLbImb::check_fluid() {
         "): the lattice cannot represent this flow; reduce dt_lb (tau) or the "
         "velocities",
         mach, kMaxMach, lb_steps_, update->ntimestep);
-    error->all(FLERR, msg);
-  }
-  std::string failure;
-  try {
-    fluid_->check_stability();
-  } catch (const std::exception& e) {
-    failure = e.what();
-  }
-  try {
-    lbm::mpi::Communicator(lattice_comm_).throw_if_any_failed(failure);
-  } catch (const std::exception& e) {
-    if (vtk_) write_vtk();
-    std::snprintf(msg, sizeof msg, "Fix lb/imb: %s (LB step %ld, DEM step " BIGINT_FORMAT ")",
-                  e.what(), lb_steps_, update->ntimestep);
     error->all(FLERR, msg);
   }
 }
@@ -533,13 +691,22 @@ void FixLbImb::add_held_forces() {
   MPI_Allreduce(local, hydro_total_, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 
-// Sources: the owned cells whose centres lie in each region, found once.
+// Sources: the owned cells whose centres lie in each region, found at each run's setup.
 void FixLbImb::build_sources() {
   if (s_.sources.empty()) return;
   const lbm::Box box = fluid_->owned_box();
   std::vector<lbm::FluidSource> sources;
   for (const Source& src : s_.sources) {
-    Region* region = domain->regions[domain->find_region(src.region.c_str())];
+    const int index = domain->find_region(src.region.c_str());
+    if (index < 0) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: source region %s no longer exists (deleted after the fix was "
+                    "defined): define it again or unfix %s",
+                    src.region.c_str(), id);
+      error->all(FLERR, msg);
+    }
+    Region* region = domain->regions[index];
     region->prematch();
     lbm::FluidSource out;
     out.kind = src.pressure ? lbm::FluidSource::Kind::pressure : lbm::FluidSource::Kind::rate;

@@ -17,6 +17,9 @@ FixStyle(lb / imb, FixLbImb)
 #include <vector>
 
 #include "fix.h"
+#include "lbm/boundary.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/imb/solid_operator.hpp"
 
 namespace lbm {
 class CoupledFluid;
@@ -39,6 +42,7 @@ class FixLbImb : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_run() override;
   double compute_vector(int) override;
   double memory_usage() override;
 
@@ -58,7 +62,8 @@ class FixLbImb : public Fix {
 
   // Physical settings of the fix, as parsed (SI or the run's units).
   struct Face {
-    int type = -1;  // lbm::BoundaryType, -1 = default (periodic if the box is, else wall)
+    bool given = false;  // else periodic if the box is, else wall
+    lbm::BoundaryType type = lbm::BoundaryType::wall;
     double value[3] = {0, 0, 0};
   };
   struct Source {
@@ -69,10 +74,10 @@ class FixLbImb : public Fix {
   };
   struct Settings {
     double dx = 0, nu = 0, rho = 0, tau = 0, dt_lb = 0;
-    int collision = 0;  // lbm::CollisionModel
+    lbm::CollisionModel collision = lbm::CollisionModel::bgk;
     double magic = 3.0 / 16.0;
     double les_cs = 0;
-    bool weighting_b2 = true;
+    lbm::imb::Weighting weighting = lbm::imb::Weighting::noble_torczynski;
     int substeps = 0;  // 0 = auto
     Face faces[6];
     double body_acceleration[3] = {0, 0, 0};
@@ -87,12 +92,13 @@ class FixLbImb : public Fix {
     std::string checkpoint_file;
     std::string restart_file;
     double thickness = 1;
-    int guard_every = 100;
+    int guard_every = 10;
   };
 
  private:
   void parse(int narg, char** arg);
   void create_fluid();
+  std::array<double, 3> body_force() const;
   void print_setup_table();
   void lattice_step();
   void map_grains();
@@ -105,6 +111,8 @@ class FixLbImb : public Fix {
   void write_checkpoint(const std::string& path);
   std::string checkpoint_name(const std::string& pattern) const;
   void check_run_state();
+  void print_time_split(double run_seconds);
+  static void lap(double& since, double& bucket);
 
   Settings s_;
   std::unique_ptr<lbm::Units> units_;
@@ -119,7 +127,14 @@ class FixLbImb : public Fix {
   std::vector<int> grain_atom_;  // atom index of each grain given to the fluid
   double** hydro_ = nullptr;     // per atom: force (3), torque (3), physical units, held
   double hydro_total_[3] = {0, 0, 0};
-  double body_force_lattice_[3] = {0, 0, 0};
+  std::array<double, 3> body_force_lattice_{0, 0, 0};
+  double created_boxlo_[3] = {0, 0, 0};  // the box the lattice was made for
+  double created_prd_[3] = {0, 0, 0};
+  long checked_step_ = -1;  // LB step of the last guard check
+  struct Times {            // wall seconds of this run by part (the fluid times its step itself)
+    double mapping = 0, exchange = 0, guard = 0, output = 0;
+  } times_;
+  double run_start_ = 0;
 };
 
 }  // namespace LAMMPS_NS

@@ -1,19 +1,23 @@
 // Keyword-by-keyword reading of a LIGGGHTS style's arguments, with the project's error messages:
 //   "Illegal fix lb/imb command: tau = 0.4 must be > 0.5"
+//   "Illegal fix lb/imb command: dx = 1-e4 is not a number"
+//   "Illegal fix lb/imb command: collision = bkg is not one of bgk, trt"
 //   "Illegal fix lb/imb command: unknown keyword 'foo' (allowed: dx, nu, ...)"
-// Every failure ends in error->all(), so it is reported the same on every rank.
+// Numbers are read whole-token (checked_number.h); choices are mapped by name, never by their
+// order. Every failure ends in error->all(), so it is reported the same on every rank.
 #ifndef BPLBM_STYLE_ARGS_H
 #define BPLBM_STYLE_ARGS_H
 
-#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 #include <string>
+#include <utility>
 
+#include "checked_number.h"
 #include "error.h"
-#include "force.h"
 #include "lammps.h"
 
 namespace bplbm {
@@ -36,24 +40,26 @@ class StyleArgs {
     ++i_;
     return true;
   }
-  // Returns the index of the next argument among `choices` ("bgk|trt"), consumed.
-  int choice(const char* key, const char* choices) {
+  // The value paired with the next argument's name among `choices`, consumed:
+  //   choice("collision", {{"bgk", CollisionModel::bgk}, {"trt", CollisionModel::trt}})
+  template <class V>
+  V choice(const char* key, std::initializer_list<std::pair<const char*, V>> choices) {
     const char* w = word(key);
-    int index = 0;
-    for (const char* c = choices; *c; ++index) {
-      const char* bar = std::strchr(c, '|');
-      const size_t n = bar ? size_t(bar - c) : std::strlen(c);
-      if (std::strlen(w) == n && std::strncmp(w, c, n) == 0) return index;
-      c += n + (bar ? 1 : 0);
+    std::string allowed;
+    for (const auto& c : choices) {
+      if (!std::strcmp(w, c.first)) return c.second;
+      allowed += (allowed.empty() ? "" : ", ") + std::string(c.first);
     }
-    fail("%s = %s is not one of %s", key, w, choices);
+    fail("%s = %s is not one of %s", key, w, allowed.c_str());
   }
+  bool yes_no(const char* key) { return choice<bool>(key, {{"no", false}, {"yes", true}}); }
 
-  // A real number with a range check; the message names the key, the value and the range.
+  // A finite real number (the whole token); the message names the key and the token.
   double number(const char* key) {
     const char* w = word(key);
-    const double v = lmp_->force->numeric(FLERR, w);
-    if (!std::isfinite(v)) fail("%s = %s must be a finite number", key, w);
+    double v = 0;
+    const std::string problem = read_real(w, v);
+    if (!problem.empty()) fail("%s = %s %s", key, w, problem.c_str());
     last_ = w;
     return v;
   }
@@ -72,9 +78,12 @@ class StyleArgs {
     if (!(v >= lo && v <= hi)) fail("%s = %s must be in [%g, %g]", key, last_, lo, hi);
     return v;
   }
+  // A whole number >= bound that fits in an int (checked before narrowing).
   int integer_at_least(const char* key, int bound) {
     const char* w = word(key);
-    const int v = lmp_->force->inumeric(FLERR, w);
+    int v = 0;
+    const std::string problem = read_int(w, v);
+    if (!problem.empty()) fail("%s = %s %s", key, w, problem.c_str());
     if (v < bound) fail("%s = %s must be an integer >= %d", key, w, bound);
     return v;
   }

@@ -41,7 +41,7 @@ class CoupledFluidOn final : public CoupledFluid {
                                         ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
                                         ") is not owned by this rank");
     sources_ = std::move(sources);
-    mass_added_.assign(sources_.size(), 0.0);
+    mass_added_.resize(sources_.size(), 0.0);
   }
   void set_source_value(int s, double value) override {
     auto& source = sources_.at(s);
@@ -61,7 +61,34 @@ class CoupledFluidOn final : public CoupledFluid {
   double mass() const override { return fluid_.mass(); }
   double max_speed() const override { return fluid_.max_velocity(); }
   std::array<double, 3> momentum() const override { return fluid_.momentum(); }
-  void check_stability() const override { fluid_.solver().check_stability(); }
+  double check_stability() const override {
+    std::string failure;
+    double fastest = 0;
+    try {
+      fastest = fluid_.solver().check_stability();
+    } catch (const InstabilityError& e) {
+      failure = e.what();
+    }
+    fluid_.communicator().throw_if_any_failed(failure);
+    return fluid_.communicator().max(fastest);
+  }
+  void set_timing(bool on) override { solver().set_timing(on); }
+  StepTimes step_times() const override {
+    const auto& t = fluid_.solver().step_times();
+    StepTimes out;
+    out.halo_and_boundaries = t.halo_and_boundaries;
+    out.bulk = t.bulk;
+    if (t.sweeps.size() == 2) {  // the IMB sweep, then the sources (constructor)
+      out.immersed_boundary = t.sweeps[0];
+      out.sources = t.sweeps[1];
+    }
+    return out;
+  }
+  void reset_step_times() override { solver().reset_step_times(); }
+  void set_body_force(const std::array<double, 3>& force) override {
+    solver().set_body_force(force);
+    imb_.follow_features();
+  }
 
   Box owned_box() const override {
     return fluid_.decomposition().box(fluid_.communicator().rank());

@@ -24,13 +24,17 @@ set(bad_cases
   "box_not_whole_cells|box length 0.004 along x is not a whole number of cells of dx = 0.0003"
   "dt_not_multiple|is not a whole multiple of the DEM timestep"
   "substeps_mismatch|substeps 2 * DEM timestep 0.001 != LB time step 0.001"
-  "bad_collision|collision = mrt is not one of bgk|trt"
+  "bad_collision|collision = mrt is not one of bgk, trt"
   "periodic_mismatch|bc ylo periodic does not match the box"
   "missing_region|source region hole does not exist"
   "radius_scale_range|radius_scale = 1.5 must be in"
   "grain_too_small|is 1.5 cells"
   "mach_too_high|Mach number 0.866 exceeds 0.3"
-  "nan_velocity|instability at step 1")
+  "nan_velocity|instability at step 1"
+  "region_deleted|source region hole no longer exists"
+  "change_box|the box changed along x since the lattice was made"
+  "shrink_wrap|needs a box of fixed size"
+  "grain_larger_than_box|exceeds the box length 0.002 along y")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)
@@ -46,6 +50,47 @@ foreach(entry ${bad_cases})
                          PROCESSORS ${np})
   endforeach()
 endforeach()
+
+# Arguments read wrongly before: every number whole-token, finite and in range, counts checked
+# before narrowing to int (bad/args.in with -var args "..."): name@arguments@message.
+set(fluid "nu 1.0e-6 rho 1000 dt_lb 1.0e-3")
+set(bad_arguments
+  "number_not_a_number@dx 1-e4 ${fluid}@dx = 1-e4 is not a number"
+  "number_trailing_text@dx 1.0e-4e3 ${fluid}@dx = 1.0e-4e3 is not a number"
+  "number_nan@dx 1.0e-4 nu nan rho 1000 dt_lb 1.0e-3@nu = nan is not finite"
+  "number_inf@dx 1.0e-4 nu 1.0e-6 rho inf dt_lb 1.0e-3@rho = inf is not finite"
+  "count_overflow@dx 1.0e-4 ${fluid} guard 4294967297@guard N = 4294967297 does not fit in an int"
+  "count_not_whole@dx 1.0e-4 ${fluid} vtk 2.5 post@vtk N = 2.5 is not a whole number"
+  "lattice_too_large@dx 1.0e-12 ${fluid}@cells of dx = 1e-12, more than 1073741824"
+  "tau_too_large@dx 1.0e-4 nu 1.0e30 rho 1000 dt_lb 1.0e-3@exceeds 1000: the collision"
+  "face_unknown@dx 1.0e-4 ${fluid} bc xmid wall@bc face = xmid is not one of xlo, xhi")
+foreach(entry ${bad_arguments})
+  string(REPLACE "@" ";" parts "${entry}")
+  list(GET parts 0 case)
+  list(GET parts 1 arguments)
+  list(GET parts 2 message)
+  foreach(np 1 2)
+    add_test(NAME fix_lb_imb_error_${case}_np${np}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_error.sh --np ${np}
+                     --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/bad/args.in "${message}"
+                     -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad -var args "${arguments}")
+    set_tests_properties(fix_lb_imb_error_${case}_np${np} PROPERTIES LABELS unit TIMEOUT 150
+                         PROCESSORS ${np})
+  endforeach()
+endforeach()
+
+# Whole-token number reading of our styles' arguments (no LIGGGHTS needed).
+bplbm_add_gtest(checked_number_test SOURCES checked_number_test.cpp LABELS unit TIMEOUT 60)
+target_include_directories(checked_number_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+
+# Reliability regressions: the fluid follows gravity between runs, the guard stops a blow-up
+# within its interval (1 and 2 ranks, JSON lines gravity_follows_run, guard_catches_blowup).
+bplbm_add_gtest(fix_lb_imb_reliability SOURCES reliability_test.cpp LABELS unit TIMEOUT 300)
+target_compile_definitions(fix_lb_imb_reliability PRIVATE
+  BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/reliability"
+  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+set_tests_properties(fix_lb_imb_reliability PROPERTIES PROCESSORS 2)
 
 # Only meaningful with a split: a grain wider than a subdomain.
 add_test(NAME fix_lb_imb_error_grain_larger_than_subdomain_np2

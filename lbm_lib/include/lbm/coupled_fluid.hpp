@@ -64,7 +64,8 @@ class CoupledFluid {
   virtual const std::vector<imb::ParticleLoad>& loads() const = 0;
   virtual std::size_t covered_cells() const = 0;
 
-  // Replaces the sources (not collective). Source s's density (pressure kind) or mass rate
+  // Replaces the sources (not collective); the mass added through source s so far is kept
+  // while a source s is given again. Source s's density (pressure kind) or mass rate
   // (rate kind) can be changed later with `set_source_value(s, v)`, e.g. for a pressure ramp.
   virtual void set_sources(std::vector<FluidSource> sources) = 0;
   virtual void set_source_value(int source, double value) = 0;
@@ -77,9 +78,20 @@ class CoupledFluid {
   virtual double mass() const = 0;
   virtual double max_speed() const = 0;
   virtual std::array<double, 3> momentum() const = 0;
-  // Throws lbm::InstabilityError (on the rank that found it) for NaN/Inf or |u| above the
-  // configured limit; collective agreement is the caller's (Communicator::throw_if_any_failed).
-  virtual void check_stability() const = 0;
+  // The guard (collective): throws std::runtime_error on every rank, with the message of the
+  // first rank that found a cell out of the configured bounds (Solver::check_stability: NaN,
+  // density change, speed); else returns the largest speed of all ranks.
+  virtual double check_stability() const = 0;
+  // Changes the body force density (lattice units) for the following steps.
+  virtual void set_body_force(const std::array<double, 3>& force) = 0;
+
+  // Wall seconds of this rank's steps by part, summed while timing is on (off by default).
+  struct StepTimes {
+    double halo_and_boundaries = 0, bulk = 0, immersed_boundary = 0, sources = 0;
+  };
+  virtual void set_timing(bool on) = 0;
+  virtual StepTimes step_times() const = 0;
+  virtual void reset_step_times() = 0;
 
   // Owned cells of this rank (global index box) and the density at a global cell it owns.
   virtual Box owned_box() const = 0;

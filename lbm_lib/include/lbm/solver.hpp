@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -38,12 +39,13 @@ enum class SweepPulls { any, excluded_cells };
 struct FluidConfig {
   double tau = 1.0;  // relaxation time (TRT: the viscous tau+), > 1/2
   CollisionModel collision = CollisionModel::bgk;
-  double magic = 3.0 / 16.0;             // TRT Lambda
-  double smagorinsky = 0.0;              // Smagorinsky Cs; 0 turns LES off
-  std::array<double, 3> force{0, 0, 0};  // body force density; all zero turns forcing off
-  double rho0 = 1.0;                     // reference density (p = cs2 (rho - rho0))
-  int guard_interval = 1000;             // steps between instability checks; 0 = never
-  double guard_max_velocity = 0.5;       // |u| above this is reported as unstable
+  double magic = 3.0 / 16.0;              // TRT Lambda
+  double smagorinsky = 0.0;               // Smagorinsky Cs; 0 turns LES off
+  std::array<double, 3> force{0, 0, 0};   // body force density; all zero turns forcing off
+  double rho0 = 1.0;                      // reference density (p = cs2 (rho - rho0))
+  int guard_interval = 1000;              // steps between instability checks; 0 = never
+  double guard_max_velocity = 0.5;        // |u| above this is reported as unstable
+  double guard_max_density_change = 0.5;  // |rho / rho0 - 1| above this is reported as unstable
 
   bool les() const { return smagorinsky > 0; }
   bool forcing() const { return force[0] != 0 || force[1] != 0 || force[2] != 0; }
@@ -64,6 +66,9 @@ struct FluidConfig {
       fail("guard_interval = " + std::to_string(guard_interval) + " must be >= 0");
     if (!(guard_max_velocity > 0))
       fail("guard_max_velocity = " + std::to_string(guard_max_velocity) + " must be > 0");
+    if (!(guard_max_density_change > 0))
+      fail("guard_max_density_change = " + std::to_string(guard_max_density_change) +
+           " must be > 0");
   }
 };
 
@@ -87,21 +92,22 @@ decltype(auto) dispatch_features(const FluidConfig& config, Fn&& f) {
   return with_les(Bgk{});
 }
 
-// Thrown by the guard: names the step and the global cell.
+// Thrown by the guard: names the step, the global cell, the quantity out of bounds and its limit.
 class InstabilityError : public std::runtime_error {
  public:
-  InstabilityError(long step, std::array<long, 3> cell, double rho, double speed, double limit)
-      : std::runtime_error(message(step, cell, rho, speed, limit)), step_(step), cell_(cell) {}
+  InstabilityError(long step, std::array<long, 3> cell, double rho, double speed,
+                   const std::string& violated)
+      : std::runtime_error(message(step, cell, rho, speed, violated)), step_(step), cell_(cell) {}
   long step() const { return step_; }
   const std::array<long, 3>& cell() const { return cell_; }
 
  private:
   static std::string message(long step, std::array<long, 3> c, double rho, double speed,
-                             double limit) {
+                             const std::string& violated) {
     std::ostringstream s;
     s << "lbm: instability at step " << step << ", cell (" << c[0] << ", " << c[1] << ", " << c[2]
-      << "): rho = " << rho << ", |u| = " << speed << " (limit " << limit
-      << "); lower the velocity or raise tau / resolution";
+      << "): rho = " << rho << ", |u| = " << speed << " (" << violated
+      << "); lower the velocity, force or source rate, or raise tau / resolution";
     return s.str();
   }
   long step_;
@@ -135,9 +141,17 @@ class Solver {
     relaxation_.magic = T(config_.magic);
     relaxation_.smagorinsky = T(config_.smagorinsky);
     for (int a = 0; a < 3; ++a) relaxation_.force[a] = T(config_.force[a]);
-    dispatch_features(config_,
-                      [&](auto features) { kernel_ = &collide_stream<L, decltype(features), T>; });
+    select_kernel();
     initialize_uniform(config_.rho0, {0, 0, 0});
+  }
+
+  // Changes the body force density between steps; the kernel follows when forcing turns on or
+  // off. Extra sweeps specialised on the feature set (the IMB's) must follow too
+  // (ImmersedBoundary::follow_features).
+  void set_body_force(const std::array<double, 3>& force) {
+    config_.force = force;
+    for (int a = 0; a < 3; ++a) relaxation_.force[a] = T(force[a]);
+    select_kernel();
   }
 
   // --- setup -----------------------------------------------------------------------------------
@@ -224,11 +238,15 @@ class Solver {
   // --- time loop ---------------------------------------------------------------------------------
   void step() {
     refresh();
+    PhaseClock clock(timing_);
     if (overlapped_) {
       ghost_fill_->start(block_);
+      clock.lap(times_.halo_and_boundaries);
       kernel_(block_, interior_, relaxation_);
+      clock.lap(times_.bulk);
       ghost_fill_->finish(block_);
       boundaries_.apply(block_, relaxation_.force);
+      clock.lap(times_.halo_and_boundaries);
       kernel_(block_, border_, relaxation_);
     } else {
       if (skips_x_fill()) {
@@ -238,9 +256,15 @@ class Solver {
         ghost_fill_->fill(block_);
       }
       boundaries_.apply(block_, relaxation_.force);
+      clock.lap(times_.halo_and_boundaries);
       kernel_(block_, spans_, relaxation_);
     }
-    for (auto& sweep : sweeps_) sweep(*this);
+    clock.lap(times_.bulk);
+    times_.sweeps.resize(sweeps_.size(), 0.0);
+    for (std::size_t k = 0; k < sweeps_.size(); ++k) {
+      sweeps_[k](*this);
+      clock.lap(times_.sweeps[k]);
+    }
     const bool seam_shift = seam_[0] && block_.shift_step();
     block_.swap();
     x_images_ = seam_shift && !sweeps_need_x_ghosts_;
@@ -251,6 +275,16 @@ class Solver {
     for (long s = 0; s < steps; ++s) step();
   }
   long time_step() const { return time_; }
+
+  // Wall seconds spent in the parts of step() while timing is on: ghost fill and boundaries, the
+  // bulk collide-stream sweep, and each extra sweep in the order they were added.
+  struct StepTimes {
+    double halo_and_boundaries = 0, bulk = 0;
+    std::vector<double> sweeps;
+  };
+  void set_timing(bool on) { timing_ = on; }
+  const StepTimes& step_times() const { return times_; }
+  void reset_step_times() { times_ = {}; }
 
   // --- state -------------------------------------------------------------------------------------
   // Writable access may change populations: the next step then refills the x seam's images.
@@ -317,11 +351,14 @@ class Solver {
     return {s[1], s[2], s[3]};
   }
 
-  // Throws InstabilityError for the first non-solid cell whose density is not finite and
-  // positive or whose speed exceeds config().guard_max_velocity.
-  void check_stability() const {
+  // The guard, one pass over the non-solid cells: throws InstabilityError for the first cell
+  // whose density is not finite or differs from rho0 by more than guard_max_density_change, or
+  // whose speed exceeds guard_max_velocity; returns the largest speed.
+  double check_stability() const {
     const auto& n = block_.extent();
-    const double limit = config_.guard_max_velocity;
+    const double max_speed = config_.guard_max_velocity;
+    const double max_change = config_.guard_max_density_change;
+    double fastest = 0;
     for (int z = 0; z < n[2]; ++z)
       for (int y = 0; y < n[1]; ++y)
         for (int x = 0; x < n[0]; ++x) {
@@ -331,11 +368,20 @@ class Solver {
           std::array<double, 3> u;
           macroscopic(i, rho, u);
           const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-          if (!(std::isfinite(rho) && rho > 0 && speed <= limit))
+          const double change = std::fabs(rho / config_.rho0 - 1.0);
+          if (!(change <= max_change && speed <= max_speed)) {  // NaN fails both
+            std::ostringstream violated;
+            if (!(change <= max_change))
+              violated << "density change " << change << " exceeds " << max_change;
+            else
+              violated << "speed exceeds " << max_speed;
             throw InstabilityError(
                 time_, {x + block_.offset()[0], y + block_.offset()[1], z + block_.offset()[2]},
-                rho, speed, limit);
+                rho, speed, violated.str());
+          }
+          fastest = std::max(fastest, speed);
         }
+    return fastest;
   }
 
  private:
@@ -370,6 +416,29 @@ class Solver {
         pz += rho * u[2];
       }
     return {m, px, py, pz};
+  }
+
+  // Adds the time since its last lap to a bucket; does nothing when off.
+  class PhaseClock {
+   public:
+    explicit PhaseClock(bool on) : on_(on) {
+      if (on_) last_ = std::chrono::steady_clock::now();
+    }
+    void lap(double& bucket) {
+      if (!on_) return;
+      const auto now = std::chrono::steady_clock::now();
+      bucket += std::chrono::duration<double>(now - last_).count();
+      last_ = now;
+    }
+
+   private:
+    bool on_;
+    std::chrono::steady_clock::time_point last_;
+  };
+
+  void select_kernel() {
+    dispatch_features(config_,
+                      [&](auto features) { kernel_ = &collide_stream<L, decltype(features), T>; });
   }
 
   // Applies the solid predicate, rebuilds the fluid spans, boundary lists and ghost fill.
@@ -561,6 +630,8 @@ class Solver {
   std::vector<Sweep> sweeps_;
   bool sweeps_need_x_ghosts_ = false;  // a sweep added with SweepPulls::any
   void (*kernel_)(BlockType&, const RowSpans&, const Relaxation<T>&) = nullptr;
+  bool timing_ = false;
+  StepTimes times_;
   bool dirty_ = true;
   bool spans_dirty_ = false;
   bool solid_dirty_ = false;

@@ -63,15 +63,19 @@ class ImmersedBoundary {
   // Registers the IMB sweep with `solver`, which must outlive this object's use in step().
   ImmersedBoundary(SolverType& solver, Weighting weighting)
       : solver_(solver), weighting_(weighting) {
-    dispatch_features(solver.config(), [&](auto features) {
+    follow_features();
+    // Pulls only for its covered (excluded) cells: the x seam stays with the bulk sweep.
+    solver.add_sweep([this](SolverType&) { (this->*sweep_)(); }, SweepPulls::excluded_cells);
+  }
+  // Selects the sweep for the solver's feature set: call again after Solver::set_body_force.
+  void follow_features() {
+    dispatch_features(solver_.config(), [&](auto features) {
       using F = decltype(features);
-      if (weighting == Weighting::fraction)
+      if (weighting_ == Weighting::fraction)
         sweep_ = &ImmersedBoundary::template sweep<F, Weighting::fraction>;
       else
         sweep_ = &ImmersedBoundary::template sweep<F, Weighting::noble_torczynski>;
     });
-    // Pulls only for its covered (excluded) cells: the x seam stays with the bulk sweep.
-    solver.add_sweep([this](SolverType&) { (this->*sweep_)(); }, SweepPulls::excluded_cells);
   }
   ImmersedBoundary(const ImmersedBoundary&) = delete;
   ImmersedBoundary& operator=(const ImmersedBoundary&) = delete;
