@@ -17,6 +17,8 @@ option(BPLBM_WITH_MPI "Build lbm_lib's MPI block decomposition" ON)
 option(BPLBM_WITH_VTK "Build lbm_lib's VTK output" ON)
 option(BPLBM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BPLBM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(BPLBM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)"
+       OFF)
 
 # Flags for the project's own targets only (not for third-party headers).
 set(BPLBM_WARNINGS -Wall -Wextra)
@@ -26,6 +28,12 @@ if(BPLBM_NATIVE)
 endif()
 add_library(bplbm_flags INTERFACE)
 target_compile_options(bplbm_flags INTERFACE ${BPLBM_WARNINGS} ${BPLBM_ARCH_FLAGS})
+if(BPLBM_SANITIZE)
+  set(BPLBM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                            -fno-omit-frame-pointer)
+  target_compile_options(bplbm_flags INTERFACE ${BPLBM_SANITIZER_FLAGS})
+  target_link_options(bplbm_flags INTERFACE ${BPLBM_SANITIZER_FLAGS})
+endif()
 
 # --- dependencies (Debian packages: scripts/install_deps.sh) -----------------
 find_package(OpenMP COMPONENTS CXX)

@@ -21,8 +21,8 @@ inline std::string read_real(const char* token, double& value) {
   errno = 0;
   const double v = std::strtod(token, &end);
   if (end == token || *end != '\0') return "is not a number";
-  if (!std::isfinite(v)) return "is not finite";
   if (errno == ERANGE) return "is out of the range of a double";
+  if (!std::isfinite(v)) return "is not finite";
   value = v;
   return "";
 }

@@ -618,12 +618,13 @@ void FixLbImb::map_grains() {
   for (int i = 0; i < all; ++i) {
     if (!(atom->mask[i] & groupbit) || atom->map(atom->tag[i]) != i) continue;
     for (int a = 0; a < domain->dimension; ++a)
-      if (!domain->periodicity[a] &&
-          (atom->x[i][a] < domain->boxlo[a] || atom->x[i][a] > domain->boxhi[a])) {
+      if (!domain->periodicity[a] && (atom->x[i][a] < domain->boxlo[a] - 0.5 * s_.dx ||
+                                      atom->x[i][a] > domain->boxhi[a] + 0.5 * s_.dx)) {
         char msg[256];
         std::snprintf(msg, sizeof msg,
-                      "Fix lb/imb: grain %d at %c = %g is outside the lattice [%g, %g] (pushed "
-                      "through a wall?): reduce the time step or check the walls' stiffness",
+                      "Fix lb/imb: grain %d at %c = %g is outside the lattice [%g, %g] by more "
+                      "than half a cell (pushed through a wall?): reduce the time step or check "
+                      "the walls' stiffness",
                       atom->tag[i], "xyz"[a], atom -> x[i][a], domain -> boxlo[a],
                       domain -> boxhi[a]);
         error->one(FLERR, msg);

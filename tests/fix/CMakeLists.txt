@@ -34,7 +34,9 @@ set(bad_cases
   "region_deleted|source region hole no longer exists"
   "change_box|the box changed along x since the lattice was made"
   "shrink_wrap|needs a box of fixed size"
-  "grain_larger_than_box|exceeds the box length 0.002 along y")
+  "grain_larger_than_box|exceeds the box length 0.002 along y"
+  "vtk_not_a_directory|cannot use VTK output directory 'notadir': not a directory"
+  "checkpoint_unwritable|checkpoint failed: cannot create")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)
@@ -91,6 +93,13 @@ target_compile_definitions(fix_lb_imb_reliability PRIVATE
   BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/reliability"
   BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 set_tests_properties(fix_lb_imb_reliability PROPERTIES PROCESSORS 2)
+
+# Soak of a small coupled bonded run, 1e5 DEM steps on 1 and 2 ranks (JSON soak_mass_conservation).
+bplbm_add_gtest(fix_lb_imb_soak SOURCES soak_test.cpp LABELS "validation;heavy" TIMEOUT 1500)
+target_compile_definitions(fix_lb_imb_soak PRIVATE
+  BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/reliability"
+  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+set_tests_properties(fix_lb_imb_soak PROPERTIES PROCESSORS 2)
 
 # Only meaningful with a split: a grain wider than a subdomain.
 add_test(NAME fix_lb_imb_error_grain_larger_than_subdomain_np2

@@ -1,10 +1,18 @@
-// Reliability regressions of fix lb/imb, each on 1 and 2 ranks: the fluid follows the gravity of
-// the run (defined after the fix, removed between runs), and the guard stops a blow-up within its
-// interval with the step, the cell and the violated limit in the message.
+// Reliability regressions of fix lb/imb: the fluid follows the gravity of the run (defined after
+// the fix, removed between runs) and the guard stops a blow-up within its interval with the step,
+// the cell and the violated limit in the message (1 and 2 ranks); a run killed with SIGKILL
+// continues from its last restart file exactly, with a valid ParaView series; an unwritable
+// output path is a clear error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <fstream>
+#include <regex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "bplbm_run.hpp"
 #include "validation_result.hpp"
@@ -89,6 +97,108 @@ TEST(FixLbImbReliability, GuardStopsABlowUpWithinItsInterval) {
           .add("source",
                "body force 1e3 m/s^2 on a 40 x 20 channel: blows up from step 1; "
                "guard every 10 LB steps, at thermo output and at the end of a run")
+          .add("command", "ctest -R fix_lb_imb_reliability")));
+}
+
+bool exists(const std::string& path) {
+  return std::ifstream(path).good();
+}
+
+// The steps of the restart files settle.N.restart in `dir`, newest first.
+std::vector<long> restart_steps(const std::string& dir) {
+  std::vector<long> steps;
+  const std::string listing = dir + "/restarts.txt";
+  if (std::system(("ls '" + dir + "' > '" + listing + "'").c_str()) != 0) return steps;
+  const std::regex name(R"(settle\.(\d+)\.restart)");
+  std::ifstream in(listing);
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, name)) steps.push_back(std::stol(m[1]));
+  }
+  std::sort(steps.rbegin(), steps.rend());
+  return steps;
+}
+
+// Every file a .pvd lists (relative to the .pvd) exists, and the .pvd is a whole XML document;
+// returns the problems.
+int pvd_problems(const std::string& dir, const std::string& pvd) {
+  const std::string text = bplbm_test::read_text(dir + "/" + pvd);
+  int problems = 0;
+  if (text.find("</VTKFile>") == std::string::npos) {
+    ADD_FAILURE() << "missing or truncated: " << pvd;
+    ++problems;
+  }
+  const std::regex entry(R"re(file="([^"]+)")re");
+  int listed = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry);
+       it != std::sregex_iterator(); ++it, ++listed)
+    if (!exists(dir + "/" + pvd.substr(0, pvd.rfind('/') + 1) + (*it)[1].str())) {
+      ADD_FAILURE() << pvd << " lists a missing " << (*it)[1];
+      ++problems;
+    }
+  if (listed == 0) {
+    ADD_FAILURE() << pvd << " lists no step";
+    ++problems;
+  }
+  return problems;
+}
+
+// A run killed with SIGKILL part-way continues from its newest complete restart file (restart
+// file + fluid checkpoint) and ends bit-identical to the uninterrupted run; the fluid's .pvd
+// series left by the killed run lists only complete steps.
+TEST(FixLbImbReliability, SigkillRestartReproducesTheUninterruptedRun) {
+  bplbm::Stopwatch clock;
+  const std::string script = inputs + "/in.kill_restart";
+  const auto whole = bplbm_test::run_bplbm("kill_whole", script);
+  ASSERT_EQ(whole.status, 0) << bplbm_test::tail(whole.text);
+  const auto reference = bplbm_test::numbers_after(whole.text, "final x");
+  ASSERT_EQ(reference.size(), 5u) << bplbm_test::tail(whole.text);
+
+  const std::string dir = bplbm_test::fresh_workdir("kill_run");
+  ASSERT_FALSE(dir.empty());
+  const std::string launch = "cd '" + dir + "' && { '" + BPLBM_BINARY + "' -in '" + script +
+                             "' -log none > screen.txt 2>&1 & echo $! > pid; }";
+  ASSERT_EQ(std::system(launch.c_str()), 0);
+  // Kill it once a restart file past the middle of the run is there.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!exists(dir + "/settle.250.restart") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(std::system(("kill -9 $(cat '" + dir + "/pid') 2>/dev/null; sleep 0.2").c_str()), 0);
+  ASSERT_EQ(bplbm_test::read_text(dir + "/screen.txt").find("final x"), std::string::npos)
+      << "the run ended before it was killed: nothing was tested";
+  int problems = pvd_problems(dir, "post/fluid.pvd");
+
+  double worst = NAN;
+  long resumed_from = -1;
+  for (long step : restart_steps(dir)) {
+    if (!exists(dir + "/lbm_fluid_" + std::to_string(step) + ".chk")) continue;
+    const auto rerun = bplbm_test::run_bplbm(
+        "kill_run", script,
+        {{"phase", "2"}, {"file", "settle." + std::to_string(step) + ".restart"}}, 1, true);
+    if (rerun.status != 0) continue;  // a restart file cut by the kill: take the one before
+    const auto final = bplbm_test::numbers_after(rerun.text, "final x");
+    ASSERT_EQ(final.size(), 5u) << bplbm_test::tail(rerun.text);
+    worst = bplbm_test::max_relative_difference(final, reference);
+    resumed_from = step;
+    break;
+  }
+  ASSERT_GE(resumed_from, 250) << "no usable restart file after the kill";
+  EXPECT_EQ(worst, 0.0);
+  problems += pvd_problems(dir, "post/fluid.pvd");
+  EXPECT_TRUE(bplbm::report_absolute(
+      "sigkill_restart", "max_rel_difference", worst, 0.0, 0.0, clock.seconds(),
+      bplbm::JsonLine()
+          .add("resumed_from_step", double(resumed_from))
+          .add("source",
+               "settling disc, restart every 50 of 400 steps, SIGKILL after step "
+               "250, read_restart of the newest complete restart file")
+          .add("command", "ctest -R fix_lb_imb_reliability")));
+  EXPECT_TRUE(bplbm::report_absolute(
+      "pvd_valid_after_kill", "problems", double(problems), 0.0, 0.0, clock.seconds(),
+      bplbm::JsonLine()
+          .add("source",
+               "post/fluid.pvd after SIGKILL and after the restarted run: whole XML, "
+               "every listed file present")
           .add("command", "ctest -R fix_lb_imb_reliability")));
 }
 
