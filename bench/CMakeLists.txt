@@ -4,3 +4,11 @@ add_executable(lbm_roofline lbm_roofline.cpp)
 target_include_directories(lbm_roofline PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(lbm_roofline PRIVATE lbm bplbm_flags)
 add_subdirectory(imb)
+
+# Lid-driven cavity N^3 (D3Q19 BGK) in MLUPS, for comparisons with other LBM codes
+# (BENCHMARKS.md): build/bench/cavity3d N STEPS [--threads T], or under mpirun.
+if(BPLBM_WITH_MPI)
+  add_executable(cavity3d cavity3d.cpp)
+  target_include_directories(cavity3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  target_link_libraries(cavity3d PRIVATE lbm bplbm_flags)
+endif()
