@@ -12,3 +12,8 @@ if(BPLBM_WITH_MPI)
   target_include_directories(cavity3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_link_libraries(cavity3d PRIVATE lbm bplbm_flags)
 endif()
+
+# What a feature that is off costs (skip_features_<lattice>): build/bench/skip_features [--quick]
+add_executable(skip_features skip_features.cpp)
+target_include_directories(skip_features PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_link_libraries(skip_features PRIVATE lbm bplbm_flags)

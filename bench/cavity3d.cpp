@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
   cuts[2] = lbm::mpi::Decomposition::even_cuts(n, comm.size());
   lbm::mpi::DistributedSolver<lbm::D3Q19> fluid(
       comm, lbm::mpi::Decomposition({n, n, n}, cuts, {false, false, false}), config);
-  for (lbm::Face f : {lbm::Face::xlo, lbm::Face::xhi, lbm::Face::ylo, lbm::Face::yhi,
-                      lbm::Face::zlo})
+  for (lbm::Face f :
+       {lbm::Face::xlo, lbm::Face::xhi, lbm::Face::ylo, lbm::Face::yhi, lbm::Face::zlo})
     fluid.solver().set_face(f, lbm::BoundaryType::wall);
   fluid.solver().set_face(lbm::Face::zhi, lbm::BoundaryType::wall, {lid, 0, 0});
 
@@ -67,9 +67,10 @@ int main(int argc, char** argv) {
   const double mlups = double(n) * n * n * double(steps) / seconds / 1e6;
   const double reynolds = lid * n / ((config.tau - 0.5) / 3.0);
   if (comm.rank() == 0) {
-    std::printf("cavity3d %d^3, D3Q19 BGK double, %d rank(s) x %d thread(s), %ld steps: %.3f s, "
-                "%.1f MLUPS (Re %.0f)\n",
-                n, comm.size(), used_threads, steps, seconds, mlups, reynolds);
+    std::printf(
+        "cavity3d %d^3, D3Q19 BGK double, %d rank(s) x %d thread(s), %ld steps: %.3f s, "
+        "%.1f MLUPS (Re %.0f)\n",
+        n, comm.size(), used_threads, steps, seconds, mlups, reynolds);
     bplbm::JsonLine()
         .add("case", "cavity3d_" + std::to_string(n))
         .add("quantity", "mlups")
