@@ -176,181 +176,77 @@ void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double
 }
 
 void FixBpmBond::remove_unseen(long stamp, long stamped) {
-  const int nlocal = atom->nlocal;
-  long held = 0;
-  for (int i = 0; i < nlocal; ++i) held += counts_[i];
-  if (held == stamped) return;  // every record was seen
-  for (int i = 0; i < nlocal; ++i) {
-    for (int k = 0; k < counts_[i];) {
-      const Record& r = record(i, k);
-      if (r.stamp == stamp) {
-        ++k;
-        continue;
-      }
-      if (r.history.state == PairState::bonded) {
-        // The map may keep a stale entry for a deleted atom: check the tag it points to.
-        const int id = partner(i, k);
-        const int m = atom->map(id);
-        if (m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == id) {
-          char msg[320];
-          snprintf(msg, sizeof msg,
-                   "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list: "
-                   "increase the neighbor skin above the largest bond stretch, and keep atom "
-                   "IDs (delete_atoms ... compress no)",
-                   atom->tag[i], id);
-          error->one(FLERR, msg);
-        }
-        dropped_ += 1.0;  // the partner was deleted: only this atom's copy of the bond is left
-      }
-      remove(i, k);
+  bonds_.remove_unseen(atom->nlocal, stamp, stamped, [&](int i, int id) {
+    if (local_index(id) >= 0) {
+      char msg[320];
+      snprintf(msg, sizeof msg,
+               "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list: "
+               "increase the neighbor skin above the largest bond stretch, and keep atom "
+               "IDs (delete_atoms ... compress no)",
+               atom->tag[i], id);
+      error->one(FLERR, msg);
     }
-  }
+    dropped_ += 1.0;  // the partner was deleted: only this atom's copy of the bond is left
+  });
 }
 
 int FixBpmBond::intact_bonds(int i) {
   int n = 0;
-  for (int k = 0; k < counts_[i]; ++k)
+  for (int k = 0; k < bonds_.count(i); ++k)
     if (current(i, k).history.state == PairState::bonded) ++n;
   return n;
 }
 
-// The up-to-date record of atom i's k-th pair: that of the partner where the partner is owned
-// here too and has the lower local index (see Record), else i's own.
-const FixBpmBond::Record& FixBpmBond::current(int i, int k) {
-  const int id = partner(i, k);
+// The map may keep a stale entry for a deleted atom: check the tag it points to.
+int FixBpmBond::local_index(int id) const {
   const int m = atom->map(id);
-  if (m >= 0 && m < i && atom->tag[m] == id)
-    if (const Record* lower = find(m, atom->tag[i])) return *lower;
-  return record(i, k);
+  return m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == id ? m : -1;
+}
+
+const bplbm::bpm::BondStore::Record& FixBpmBond::current(int i, int k) {
+  return bonds_.current(i, k, atom->tag[i], [this](int id) { return local_index(id); });
 }
 
 void FixBpmBond::sync_copies() {
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < counts_[i]; ++k) {
-      const Record& r = current(i, k);
-      if (&r != &record(i, k)) record(i, k).history = r.history;
-    }
+  bonds_.sync_copies(atom->nlocal, atom->tag, [this](int id) { return local_index(id); });
 }
 
 void FixBpmBond::global_counts(double counts[4]) {
   double local[4] = {0.0, broken_tension_, broken_shear_, dropped_};
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < counts_[i]; ++k)
-      if (tag[i] < partner(i, k) && current(i, k).history.state == PairState::bonded)
+    for (int k = 0; k < bonds_.count(i); ++k)
+      if (tag[i] < bonds_.partner(i, k) && current(i, k).history.state == PairState::bonded)
         local[0] += 1.0;
   MPI_Allreduce(local, counts, 4, MPI_DOUBLE, MPI_SUM, world);
 }
 
 // ---------------------------------------------------------------- per-atom storage callbacks
 
-void FixBpmBond::add(int i, int id) {
-  if (counts_[i] == capacity_) set_capacity(2 * capacity_);
-  const int k = counts_[i]++;
-  partner(i, k) = id;
-  record(i, k) = Record{};
-}
-
-void FixBpmBond::drop(int i, int id) {
-  for (int k = 0; k < counts_[i]; ++k)
-    if (partner(i, k) == id) return remove(i, k);
-}
-
-void FixBpmBond::remove(int i, int k) {
-  ++layout_;
-  const int last = --counts_[i];
-  partner(i, k) = partner(i, last);
-  record(i, k) = record(i, last);
-}
-
-// Re-lays the slots out for a new number of records per atom.
-void FixBpmBond::set_capacity(int capacity) {
-  std::vector<int> partners(static_cast<std::size_t>(nmax_) * capacity);
-  std::vector<Record> records(static_cast<std::size_t>(nmax_) * capacity);
-  for (int i = 0; i < nmax_; ++i)
-    for (int k = 0; k < counts_[i]; ++k) {
-      partners[static_cast<std::size_t>(i) * capacity + k] = partner(i, k);
-      records[static_cast<std::size_t>(i) * capacity + k] = record(i, k);
-    }
-  capacity_ = capacity;
-  ++layout_;
-  partners_.swap(partners);
-  records_.swap(records);
-}
-
 void FixBpmBond::grow_arrays(int nmax) {
-  ++layout_;
-  nmax_ = nmax;
-  counts_.resize(nmax, 0);
-  partners_.resize(static_cast<std::size_t>(nmax) * capacity_);
-  records_.resize(static_cast<std::size_t>(nmax) * capacity_);
+  bonds_.grow(nmax);
 }
 
 void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
-  ++layout_;
-  counts_[j] = counts_[i];
-  for (int k = 0; k < counts_[i]; ++k) {
-    partner(j, k) = partner(i, k);
-    record(j, k) = record(i, k);
-  }
+  bonds_.copy(i, j);
 }
 
 void FixBpmBond::set_arrays(int i) {
-  ++layout_;
-  counts_[i] = 0;
-}
-
-void FixBpmBond::pack_record(int id, const Record& r, double* buf) const {
-  const auto& h = r.history;
-  buf[0] = id;
-  buf[1] = static_cast<int>(h.state);
-  buf[2] = h.overlap0;
-  buf[3] = h.shear[0];
-  buf[4] = h.shear[1];
-  buf[5] = h.shear[2];
-  buf[6] = h.strength_n;
-  buf[7] = h.strength_s;
-}
-
-int FixBpmBond::unpack_record(const double* buf, Record& r) const {
-  auto& h = r.history;
-  h.state = static_cast<PairState>(static_cast<int>(buf[1]));
-  h.overlap0 = buf[2];
-  h.shear[0] = buf[3];
-  h.shear[1] = buf[4];
-  h.shear[2] = buf[5];
-  h.strength_n = buf[6];
-  h.strength_s = buf[7];
-  r.stamp = -1;
-  return static_cast<int>(buf[0]);
+  bonds_.clear(i);
 }
 
 int FixBpmBond::pack_exchange(int i, double* buf) {
-  buf[0] = counts_[i];
-  int m = 1;
-  for (int k = 0; k < counts_[i]; ++k, m += kValuesPerRecord)
-    pack_record(partner(i, k), record(i, k), &buf[m]);
-  return m;
+  return bonds_.pack(i, buf);
 }
 
 int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
-  const int n = static_cast<int>(buf[0]);
-  if (n > capacity_) set_capacity(std::max(n, 2 * capacity_));
-  ++layout_;
-  counts_[nlocal] = n;
-  int m = 1;
-  for (int k = 0; k < n; ++k, m += kValuesPerRecord)
-    partner(nlocal, k) = unpack_record(&buf[m], record(nlocal, k));
-  return m;
+  return bonds_.unpack(nlocal, buf);
 }
 
 // Exchange buffers are sized per atom from comm->maxexchange_fix: keep it above the longest
 // record list, which grows with the data (no fixed number of bonds per atom).
 void FixBpmBond::update_exchange_size() {
-  int longest = 0;
-  for (int i = 0; i < atom->nlocal; ++i) longest = std::max(longest, counts_[i]);
-  const int needed = 1 + kValuesPerRecord * longest;
-  comm->maxexchange_fix = std::max(comm->maxexchange_fix, needed);
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, bonds_.longest_packed_size(atom->nlocal));
 }
 
 // Atoms migrate after pre_exchange: their records go with them up to date.
@@ -365,12 +261,10 @@ void FixBpmBond::pre_exchange() {
 }
 
 // Restart files may be written mid-run, between syncs: the up-to-date records are written.
+// buf[0] is the number of values this fix stores for the atom, itself included.
 int FixBpmBond::pack_restart(int i, double* buf) {
-  // buf[0] is the number of values this fix stores for the atom, itself included.
-  buf[1] = counts_[i];
-  int m = 2;
-  for (int k = 0; k < counts_[i]; ++k, m += kValuesPerRecord)
-    pack_record(partner(i, k), current(i, k), &buf[m]);
+  const int m = 1 + bonds_.pack(
+                        i, buf + 1, [&](int k) -> const auto& { return current(i, k); });
   buf[0] = m;
   return m;
 }
@@ -379,11 +273,11 @@ void FixBpmBond::unpack_restart(int nlocal, int nth) {
   double** extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
-  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+  bonds_.unpack(nlocal, &extra[nlocal][m + 1]);
 }
 
 int FixBpmBond::size_restart(int i) {
-  return 2 + kValuesPerRecord * counts_[i];
+  return 1 + bonds_.packed_size(i);
 }
 
 int FixBpmBond::maxsize_restart() {
@@ -395,8 +289,7 @@ int FixBpmBond::maxsize_restart() {
 }
 
 double FixBpmBond::memory_usage() {
-  return counts_.capacity() * sizeof(int) + partners_.capacity() * sizeof(int) +
-         records_.capacity() * sizeof(Record);
+  return static_cast<double>(bonds_.memory_usage());
 }
 
 // ---------------------------------------------------------------- global state, restart
@@ -541,14 +434,14 @@ void FixBpmBond::write_intact_vtk() {
   double** x = atom->x;
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < counts_[i]; ++k) {
-      if (tag[i] > partner(i, k) || current(i, k).history.state != PairState::bonded) continue;
-      int j = atom->map(partner(i, k));
+    for (int k = 0; k < bonds_.count(i); ++k) {
+      const int id = bonds_.partner(i, k);
+      if (tag[i] > id || current(i, k).history.state != PairState::bonded) continue;
+      int j = atom->map(id);
       if (j < 0) continue;
       j = domain->closest_image(i, j);
-      const double values[8] = {
-          double(tag[i]), double(partner(i, k)), x[i][0], x[i][1], x[i][2], x[j][0], x[j][1],
-          x[j][2]};
+      const double values[8] = {double(tag[i]), double(id), x[i][0], x[i][1],
+                                x[i][2],        x[j][0],    x[j][1], x[j][2]};
       mine.insert(mine.end(), values, values + 8);
     }
   const std::vector<double> all = gather_to_root(mine);

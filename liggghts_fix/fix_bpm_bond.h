@@ -16,6 +16,7 @@ FixStyle(bpm / bond, FixBpmBond)
 #include <string>
 #include <vector>
 
+#include "bpm_bond_store.h"
 #include "bpm_force_law.h"
 #include "fix.h"
 
@@ -23,18 +24,6 @@ namespace LAMMPS_NS {
 
 class FixBpmBond : public Fix {
  public:
-  // Where one rank owns both atoms of a pair, the record of the atom with the lower local index
-  // is the pair's history and that of the other atom a copy: pair_style bpm/contact updates the
-  // copy only in its first evaluation after a neighbor list build, and this fix brings the copies
-  // up to date before atoms migrate and at the end of a run (sync_copies()), and reads through them
-  // where it reports mid-run (current()).
-  //
-  // One cache line each (64 bytes, aligned), so reading a record touches one line.
-  struct alignas(64) Record {
-    bplbm::bpm::PairHistory history;
-    long stamp = -1;  // last pair evaluation that saw this pair
-  };
-
   struct BrokenBond {
     int tag_a, tag_b;  // tag_a < tag_b
     int mode;          // PairState::broken_tension or broken_shear
@@ -78,29 +67,8 @@ class FixBpmBond : public Fix {
   void set_local_damping(double alpha) { local_damping_ = alpha; }
   // Pairs whose gap is below this fraction of their mean radius are bonded.
   double bond_tolerance() const { return tolerance_; }
-  // The record of atom i's pair with atom ID `partner`, or nullptr.
-  Record* find(int i, int partner) {
-    const std::size_t first = static_cast<std::size_t>(i) * capacity_;
-    const int* ids = &partners_[first];
-    // A partner appears once. No early exit: the loop's branch then follows the number of
-    // records, not the partner's unpredictable place (a mispredicted branch per pair cost more
-    // than the whole scan).
-    int found = -1;
-    for (int k = 0; k < counts_[i]; ++k) found = ids[k] == partner ? k : found;
-    return found < 0 ? nullptr : &records_[first + found];
-  }
-  // A record by its index in the store, and the index of a record. An index stays valid until
-  // layout() changes (an int: 2^31 records of 64 bytes would need 128 GiB): it changes whenever
-  // records move (one removed, the store re-laid out, an atom's records copied, cleared or
-  // received), not when one is added without moving others.
-  Record* at(int index) { return &records_[index]; }
-  int index_of(const Record* r) const { return static_cast<int>(r - records_.data()); }
-  unsigned long layout() const { return layout_; }
-  // Adds an empty record for atom i's pair with atom ID `partner`. May move all records: find
-  // them again afterwards.
-  void add(int i, int partner);
-  // Removes atom i's record of its pair with atom ID `partner`, if any (moves i's records).
-  void drop(int i, int partner);
+  // The contact and bond records of the atoms (the pair style finds, adds and drops them).
+  bplbm::bpm::BondStore& bonds() { return bonds_; }
   // Called by the pair, once per bond, on the rank owning the lower-ID atom.
   void record_break(int tag_a, int tag_b, bplbm::bpm::PairState mode, const double x[3]);
   // Removes the records not seen in evaluation `stamp` (pairs out of the neighbor list), given
@@ -114,10 +82,7 @@ class FixBpmBond : public Fix {
 
  private:
   enum class Creation { setup, step, none };
-  static constexpr int kValuesPerRecord = 8;
 
-  void pack_record(int partner, const Record& r, double* buf) const;
-  int unpack_record(const double* buf, Record& r) const;
   void update_exchange_size();
   void gather_broken();
   std::vector<double> gather_to_root(const std::vector<double>& mine);
@@ -126,22 +91,12 @@ class FixBpmBond : public Fix {
   void write_vtk();
   void write_intact_vtk();
 
-  void set_capacity(int capacity);
-  Record& record(int i, int k) { return records_[static_cast<std::size_t>(i) * capacity_ + k]; }
-  int& partner(int i, int k) { return partners_[static_cast<std::size_t>(i) * capacity_ + k]; }
-  void remove(int i, int k);
-  const Record& current(int i, int k);
+  // Local index of atom ID `id` on this rank (owned or ghost), or -1.
+  int local_index(int id) const;
+  const bplbm::bpm::BondStore::Record& current(int i, int k);
   void sync_copies();
 
-  // Atom i's records are slots [i * capacity_, i * capacity_ + counts_[i]) of records_ and
-  // partners_ (partner atom IDs, apart for a fast find); capacity_ doubles when an atom needs
-  // more, so there is no fixed number of bonds per atom.
-  int capacity_ = 4;          // small, so that every test also exercises the growth
-  unsigned long layout_ = 1;  // see layout()
-  int nmax_ = 0;
-  std::vector<int> counts_;
-  std::vector<int> partners_;
-  std::vector<Record> records_;
+  bplbm::bpm::BondStore bonds_{4};  // capacity 4: small, so every test also exercises the growth
   Creation creation_ = Creation::setup;
   bigint creation_step_ = 0;
   double tolerance_ = 1.0e-6;

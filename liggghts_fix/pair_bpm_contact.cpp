@@ -305,7 +305,7 @@ bpm::PairHistory PairBpmContact::make_bond(const BondCoeff& c, int tag_a, int ta
 // stores them with its own atom. A break is counted by the rank that owns a.
 //
 // Where this rank owns both atoms, the record of the atom with the lower local index p is the
-// pair's history and that of the other atom q a copy (FixBpmBond::Record); p is the list's
+// pair's history and that of the other atom q a copy (bpm::BondStore::Record); p is the list's
 // centre atom i (the half list holds an owned pair once, with j > i), so the histories are read
 // atom after atom in memory order. The copy is brought up to date, and the records of pairs that
 // left the neighbor list are dropped, in a sweep: the first evaluation after a neighbor list
@@ -340,6 +340,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
   const double tolerance = store_->bond_tolerance();
   const bool sweep = update->setupflag || neighbor->ago == 0;
   const long stamp = store_->next_stamp();
+  bpm::BondStore& bonds = store_->bonds();
   long stamped = 0;
 
   const int inum = list->inum;
@@ -347,7 +348,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
   const int* numneigh = list->numneigh;
   int** firstneigh = list->firstneigh;
 
-  const unsigned long layout = store_->layout();
+  const unsigned long layout = bonds.layout();
   bool cached = !sweep && slots_layout_ == layout;
   if (!cached) {
     std::size_t entries = 0;
@@ -380,16 +381,16 @@ void PairBpmContact::compute(int eflag, int vflag) {
       // then q has none either). slots_ holds the history's index.
       const int p = std::min(i, j), q = i ^ j ^ p;
       const bool own_q = q < nlocal;
-      FixBpmBond::Record* rec_p;
+      bpm::BondStore::Record* rec_p;
       if (cached) {
         const int index = slots_[slot];
-        rec_p = index < 0 ? nullptr : store_->at(index);
+        rec_p = index < 0 ? nullptr : bonds.at(index);
       } else {
-        rec_p = store_->find(p, tag[q]);
+        rec_p = bonds.find(p, tag[q]);
       }
       const bool look_q = own_q & (sweep | !rec_p);
-      FixBpmBond::Record* rec_q = look_q ? store_->find(q, tag[p]) : nullptr;
-      FixBpmBond::Record* known = rec_p ? rec_p : rec_q;
+      bpm::BondStore::Record* rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
+      bpm::BondStore::Record* known = rec_p ? rec_p : rec_q;
       const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
                             overlap > -tolerance * 0.5 * radsum &&
                             !(known && known->history.state == bpm::PairState::bonded);
@@ -434,8 +435,8 @@ void PairBpmContact::compute(int eflag, int vflag) {
       // drops it, otherwise it is dropped now.
       const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
       if (!keep && !sweep) {
-        store_->drop(p, tag[q]);
-        if (own_q) store_->drop(q, tag[p]);
+        bonds.drop(p, tag[q]);
+        if (own_q) bonds.drop(q, tag[p]);
         rec_p = rec_q = nullptr;
       }
       const bool add = keep & ((rec_p == nullptr) | (look_q & (rec_q == nullptr)));
@@ -444,16 +445,16 @@ void PairBpmContact::compute(int eflag, int vflag) {
           fresh = *h;
           h = &fresh;
         }
-        if (!rec_p) store_->add(p, tag[q]);
-        if (look_q && !rec_q) store_->add(q, tag[p]);
-        rec_p = store_->find(p, tag[q]);
-        rec_q = look_q ? store_->find(q, tag[p]) : nullptr;
+        if (!rec_p) bonds.add(p, tag[q]);
+        if (look_q && !rec_q) bonds.add(q, tag[p]);
+        rec_p = bonds.find(p, tag[q]);
+        rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
       }
-      if (store_->layout() != layout) cached = false;  // records moved: find them from now on
-      if (!cached || add) slots_[slot] = rec_p ? store_->index_of(rec_p) : -1;
+      if (bonds.layout() != layout) cached = false;  // records moved: find them from now on
+      if (!cached || add) slots_[slot] = rec_p ? bonds.index_of(rec_p) : -1;
       // Between builds the history was updated in place, unless it is new.
       if (sweep || h == &fresh)
-        for (FixBpmBond::Record* rec : {rec_p, rec_q})
+        for (bpm::BondStore::Record* rec : {rec_p, rec_q})
           if (rec) {
             if (&rec->history != h) rec->history = *h;
             if (keep && sweep) {
@@ -488,6 +489,6 @@ void PairBpmContact::compute(int eflag, int vflag) {
   }
   if (sweep) store_->remove_unseen(stamp, stamped);
   // The indices found are valid if no record moved since the first was taken.
-  slots_layout_ = store_->layout() == layout ? layout : 0;
+  slots_layout_ = bonds.layout() == layout ? layout : 0;
   if (bonding) store_->bonds_made();
 }

@@ -3,6 +3,9 @@
 # bplbm executable on the scripts in inputs/ and check what it writes.
 bplbm_add_gtest(bpm_force_law_test SOURCES force_law_test.cpp LABELS unit TIMEOUT 60)
 target_include_directories(bpm_force_law_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+bplbm_add_gtest(bpm_bond_store_unit_test LABELS unit TIMEOUT 60
+                SOURCES bond_store_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_bond_store.cpp)
+target_include_directories(bpm_bond_store_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
 
 if(NOT TARGET bplbm)  # configured with -DBPLBM_WITH_LIGGGHTS=OFF
   return()
