@@ -161,18 +161,20 @@ bool FixBpmBond::bonding_due() const {
   return false;
 }
 
-void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double x[3]) {
+void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double x[3],
+                              const double normal[3], double width) {
   if (mode == PairState::broken_tension)
     broken_tension_ += 1.0;
   else
     broken_shear_ += 1.0;
-  if (vtk_every_ > 0)
-    broken_new_.push_back({std::min(tag_a, tag_b),
-                           std::max(tag_a, tag_b),
-                           static_cast<int>(mode),
-                           update->ntimestep,
-                           update->get_cur_time(),
-                           {x[0], x[1], x[2]}});
+  broken_new_.push_back({std::min(tag_a, tag_b),
+                         std::max(tag_a, tag_b),
+                         static_cast<int>(mode),
+                         static_cast<long>(update->ntimestep),
+                         update->get_cur_time(),
+                         {x[0], x[1], x[2]},
+                         {normal[0], normal[1], normal[2]},
+                         width});
 }
 
 void FixBpmBond::remove_unseen(long stamp, long stamped) {
@@ -294,22 +296,8 @@ double FixBpmBond::memory_usage() {
 
 // ---------------------------------------------------------------- global state, restart
 
-namespace {
-
-constexpr int kValuesPerBreak = 8;
-
-void pack_break(const FixBpmBond::BrokenBond& b, std::vector<double>& out) {
-  const double values[kValuesPerBreak] = {double(b.tag_a), double(b.tag_b), double(b.mode),
-                                          double(b.step),  b.time,          b.x[0],
-                                          b.x[1],          b.x[2]};
-  out.insert(out.end(), values, values + kValuesPerBreak);
-}
-
-FixBpmBond::BrokenBond unpack_break(const double* v) {
-  return {int(v[0]), int(v[1]), int(v[2]), bigint(v[3]), v[4], {v[5], v[6], v[7]}};
-}
-
-}  // namespace
+using bplbm::bpm::Break;
+using bplbm::bpm::kValuesPerBreak;
 
 // Concatenates every rank's values on rank 0 (in rank order); other ranks get nothing.
 std::vector<double> FixBpmBond::gather_to_root(const std::vector<double>& mine) {
@@ -331,18 +319,18 @@ std::vector<double> FixBpmBond::gather_to_root(const std::vector<double>& mine) 
 void FixBpmBond::gather_broken() {
   std::vector<double> mine;
   mine.reserve(broken_new_.size() * kValuesPerBreak);
-  for (const BrokenBond& b : broken_new_) pack_break(b, mine);
+  for (const Break& b : broken_new_) bplbm::bpm::pack_break(b, mine);
   broken_new_.clear();
   const std::vector<double> all = gather_to_root(mine);
   if (comm->me != 0) return;
   for (std::size_t k = 0; k < all.size(); k += kValuesPerBreak)
-    broken_all_.push_back(unpack_break(&all[k]));
-  // The same order on any number of ranks: by step, then by atom IDs.
-  std::sort(broken_all_.begin(), broken_all_.end(), [](const BrokenBond& a, const BrokenBond& b) {
-    if (a.step != b.step) return a.step < b.step;
-    if (a.tag_a != b.tag_a) return a.tag_a < b.tag_a;
-    return a.tag_b < b.tag_b;
-  });
+    broken_all_.push_back(bplbm::bpm::unpack_break(&all[k]));
+  bplbm::bpm::sort_breaks(broken_all_);
+}
+
+const std::vector<Break>& FixBpmBond::gathered_breaks() {
+  gather_broken();
+  return broken_all_;
 }
 
 void FixBpmBond::write_restart(FILE* fp) {
@@ -352,7 +340,7 @@ void FixBpmBond::write_restart(FILE* fp) {
   if (comm->me != 0) return;
   std::vector<double> list = {double(bonds_made_), counts[1], counts[2], counts[3],
                               double(broken_all_.size())};
-  for (const BrokenBond& b : broken_all_) pack_break(b, list);
+  for (const Break& b : broken_all_) bplbm::bpm::pack_break(b, list);
   const int bytes = static_cast<int>(list.size() * sizeof(double));  // Modify reads bytes
   fwrite(&bytes, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -368,7 +356,8 @@ void FixBpmBond::restart(char* buf) {
   broken_all_.clear();
   if (comm->me != 0) return;
   const int n = static_cast<int>(list[4]);
-  for (int k = 0; k < n; ++k) broken_all_.push_back(unpack_break(&list[5 + k * kValuesPerBreak]));
+  for (int k = 0; k < n; ++k)
+    broken_all_.push_back(bplbm::bpm::unpack_break(&list[5 + k * kValuesPerBreak]));
 }
 
 // ---------------------------------------------------------------- VTK output of the bonds
@@ -406,18 +395,18 @@ void FixBpmBond::write_vtk() {
           "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
           "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
           n, n);
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%.9g %.9g %.9g\n", b.x[0], b.x[1], b.x[2]);
+  for (const Break& b : broken_all_) fprintf(fp, "%.9g %.9g %.9g\n", b.x[0], b.x[1], b.x[2]);
   fprintf(fp, "</DataArray>\n</Points>\n<PointData Scalars=\"mode\">\n");
   fprintf(fp, "<DataArray type=\"Int32\" Name=\"mode\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.mode);
+  for (const Break& b : broken_all_) fprintf(fp, "%d\n", b.mode);
   fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"step\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, BIGINT_FORMAT "\n", b.step);
+  for (const Break& b : broken_all_) fprintf(fp, BIGINT_FORMAT "\n", b.step);
   fprintf(fp, "</DataArray>\n<DataArray type=\"Float64\" Name=\"time\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%.9g\n", b.time);
+  for (const Break& b : broken_all_) fprintf(fp, "%.9g\n", b.time);
   fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_a\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.tag_a);
+  for (const Break& b : broken_all_) fprintf(fp, "%d\n", b.tag_a);
   fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_b\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.tag_b);
+  for (const Break& b : broken_all_) fprintf(fp, "%d\n", b.tag_b);
   fprintf(fp, "</DataArray>\n</PointData>\n<Verts>\n");
   fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
   for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k);

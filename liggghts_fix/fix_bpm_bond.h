@@ -17,6 +17,7 @@ FixStyle(bpm / bond, FixBpmBond)
 #include <vector>
 
 #include "bpm_bond_store.h"
+#include "bpm_cracks.h"
 #include "bpm_force_law.h"
 #include "fix.h"
 
@@ -24,14 +25,6 @@ namespace LAMMPS_NS {
 
 class FixBpmBond : public Fix {
  public:
-  struct BrokenBond {
-    int tag_a, tag_b;  // tag_a < tag_b
-    int mode;          // PairState::broken_tension or broken_shear
-    bigint step;
-    double time;
-    double x[3];  // contact point
-  };
-
   FixBpmBond(class LAMMPS*, int, char**);
   ~FixBpmBond() override;
   int setmask() override;
@@ -69,8 +62,13 @@ class FixBpmBond : public Fix {
   double bond_tolerance() const { return tolerance_; }
   // The contact and bond records of the atoms (the pair style finds, adds and drops them).
   bplbm::bpm::BondStore& bonds() { return bonds_; }
-  // Called by the pair, once per bond, on the rank owning the lower-ID atom.
-  void record_break(int tag_a, int tag_b, bplbm::bpm::PairState mode, const double x[3]);
+  // Called by the pair, once per bond, on the rank owning the lower-ID atom: the contact point,
+  // the contact normal and the bond's contact width (bplbm::bpm::bond_contact_width).
+  void record_break(int tag_a, int tag_b, bplbm::bpm::PairState mode, const double x[3],
+                    const double normal[3], double width);
+  // Every break so far, sorted (bplbm::bpm::sort_breaks), on rank 0; empty on the other ranks.
+  // Collective: gathers the breaks not yet gathered.
+  const std::vector<bplbm::bpm::Break>& gathered_breaks();
   // Removes the records not seen in evaluation `stamp` (pairs out of the neighbor list), given
   // the number of records the evaluation stamped; intact bonds whose partner is gone are counted
   // as dropped.
@@ -107,9 +105,9 @@ class FixBpmBond : public Fix {
 
   int vtk_every_ = 0;
   std::string vtk_file_;
-  std::string vtk_intact_file_;         // empty: intact bonds are not written
-  std::vector<BrokenBond> broken_new_;  // this rank's breaks not yet gathered
-  std::vector<BrokenBond> broken_all_;  // rank 0: every break so far, sorted
+  std::string vtk_intact_file_;                // empty: intact bonds are not written
+  std::vector<bplbm::bpm::Break> broken_new_;  // this rank's breaks not yet gathered
+  std::vector<bplbm::bpm::Break> broken_all_;  // rank 0: every break so far, sorted
 };
 
 }  // namespace LAMMPS_NS

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "atom.h"
+#include "bpm_cracks.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -427,7 +428,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
       if (pf.broke != bpm::PairState::contact && own_a) {
         const double lever = rb - 0.5 * overlap;
         const double point[3] = {xb[0] + lever * n[0], xb[1] + lever * n[1], xb[2] + lever * n[2]};
-        store_->record_break(tag[a], tag[b], pf.broke, point);
+        store_->record_break(tag[a], tag[b], pf.broke, point, n, bpm::bond_contact_width(ra, rb));
       }
 
       // Keep the history while the pair is bonded or touching. Otherwise (contact ended, or bond

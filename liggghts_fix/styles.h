@@ -4,6 +4,7 @@
 #define BPLBM_STYLES_H
 
 #include "compute_bpm_bond.h"
+#include "compute_bpm_cracks.h"
 #include "fix_bpm_bond.h"
 #include "fix_lb_imb.h"
 #include "pair_bpm_contact.h"
@@ -16,6 +17,8 @@
   BPLBM_FIX("lb/imb", LAMMPS_NS::FixLbImb,                                                 \
             "lattice Boltzmann fluid coupled to the grains (immersed moving boundary)")    \
   BPLBM_COMPUTE("bpm/bond", LAMMPS_NS::ComputeBpmBond,                                     \
-                "bpm/bond counts: intact, broken tension/shear, dropped; bonds per atom")
+                "bpm/bond counts: intact, broken tension/shear, dropped; bonds per atom")  \
+  BPLBM_COMPUTE("bpm/cracks", LAMMPS_NS::ComputeBpmCracks,                                 \
+                "crack analytics: breaks by mode, length, principal axes, breakdown peak")
 
 #endif

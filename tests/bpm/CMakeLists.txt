@@ -6,6 +6,9 @@ target_include_directories(bpm_force_law_test PRIVATE ${PROJECT_SOURCE_DIR}/ligg
 bplbm_add_gtest(bpm_bond_store_unit_test LABELS unit TIMEOUT 60
                 SOURCES bond_store_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_bond_store.cpp)
 target_include_directories(bpm_bond_store_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+bplbm_add_gtest(bpm_cracks_unit_test LABELS unit TIMEOUT 60
+                SOURCES cracks_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_cracks.cpp)
+target_include_directories(bpm_cracks_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
 
 if(NOT TARGET bplbm)  # configured with -DBPLBM_WITH_LIGGGHTS=OFF
   return()
@@ -23,6 +26,8 @@ endfunction()
 bpm_add_run_test(bpm_two_particle_test two_particle_test.cpp validation)
 bpm_add_run_test(bpm_mpi_restart_test mpi_restart_test.cpp mpi validation)
 set_tests_properties(bpm_mpi_restart_test PROPERTIES PROCESSORS 2)
+bpm_add_run_test(bpm_cracks_test cracks_test.cpp mpi)
+set_tests_properties(bpm_cracks_test PROPERTIES PROCESSORS 2)
 bpm_add_run_test(bpm_elastic_test elastic_test.cpp validation)
 bpm_add_run_test(bpm_bond_store_test bond_store_test.cpp unit)
 bpm_add_run_test(bpm_brazilian_test brazilian_test.cpp validation)
