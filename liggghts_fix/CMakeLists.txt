@@ -8,6 +8,10 @@ target_include_directories(liggghts_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(liggghts_styles SYSTEM PUBLIC ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(liggghts_styles PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX lbm
                                       PRIVATE bplbm_flags)
+if(BPLBM_WITH_VTK)  # fix bpm/bond's .vtp/.pvd output (bpm_vtk.cpp)
+  target_link_libraries(liggghts_styles PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+                                                VTK::IOXMLParser)
+endif()
 set_target_properties(liggghts_styles PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(bplbm bplbm_main.cpp)

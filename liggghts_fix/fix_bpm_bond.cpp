@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 
 #include "atom.h"
@@ -62,10 +63,10 @@ FixBpmBond::FixBpmBond(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) 
       if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix bpm/bond command: vtk needs N file");
       vtk_every_ = force->inumeric(FLERR, arg[iarg + 1]);
       if (vtk_every_ <= 0) error->all(FLERR, "Illegal fix bpm/bond command: vtk N needs N > 0");
-      vtk_file_ = arg[iarg + 2];
+      crack_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 2]);
       iarg += 3;
       if (iarg + 1 < narg && strcmp(arg[iarg], "intact") == 0) {
-        vtk_intact_file_ = arg[iarg + 1];
+        bond_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 1]);
         iarg += 2;
       }
     } else {
@@ -363,8 +364,8 @@ void FixBpmBond::restart(char* buf) {
 // ---------------------------------------------------------------- VTK output of the bonds
 
 void FixBpmBond::end_of_step() {
-  write_vtk();
-  if (!vtk_intact_file_.empty()) write_intact_vtk();
+  write_cracks();
+  if (bond_series_) write_intact_bonds();
 }
 
 void FixBpmBond::post_run() {
@@ -381,44 +382,28 @@ void FixBpmBond::post_run() {
   }
 }
 
-// Broken bonds as VTK XML PolyData (points at the contact point, with mode 2 = tension,
-// 3 = shear, the step and time of the break and the two atom IDs).
-void FixBpmBond::write_vtk() {
-  gather_broken();
-  if (comm->me != 0) return;
-  FILE* fp = open_output(vtk_file_);
-  const std::size_t n = broken_all_.size();
-  fprintf(fp,
-          "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
-          "byte_order=\"LittleEndian\">\n<PolyData>\n"
-          "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"%zu\" NumberOfLines=\"0\" "
-          "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-          n, n);
-  for (const Break& b : broken_all_) fprintf(fp, "%.9g %.9g %.9g\n", b.x[0], b.x[1], b.x[2]);
-  fprintf(fp, "</DataArray>\n</Points>\n<PointData Scalars=\"mode\">\n");
-  fprintf(fp, "<DataArray type=\"Int32\" Name=\"mode\" format=\"ascii\">\n");
-  for (const Break& b : broken_all_) fprintf(fp, "%d\n", b.mode);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"step\" format=\"ascii\">\n");
-  for (const Break& b : broken_all_) fprintf(fp, BIGINT_FORMAT "\n", b.step);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Float64\" Name=\"time\" format=\"ascii\">\n");
-  for (const Break& b : broken_all_) fprintf(fp, "%.9g\n", b.time);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_a\" format=\"ascii\">\n");
-  for (const Break& b : broken_all_) fprintf(fp, "%d\n", b.tag_a);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_b\" format=\"ascii\">\n");
-  for (const Break& b : broken_all_) fprintf(fp, "%d\n", b.tag_b);
-  fprintf(fp, "</DataArray>\n</PointData>\n<Verts>\n");
-  fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k + 1);
-  fprintf(fp, "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n");
-  close_output(fp, vtk_file_);
+// Rank 0 writes the step's file of a series and its .pvd.
+void FixBpmBond::write_step(bplbm::bpm::PvdSeries& series, const std::string& bytes) {
+  try {
+    series.write(static_cast<long>(update->ntimestep), update->get_cur_time(), bytes);
+  } catch (const std::exception& e) {
+    const std::string msg = std::string("Fix bpm/bond: vtk output ") + series.base() + ": " +
+                            e.what() + " (does the directory exist?)";
+    error->one(FLERR, msg.c_str());
+  }
 }
 
-// Intact bonds as VTK XML PolyData lines between the two atom centres (nearest images), with
-// cell data id_a, id_b; sorted by atom IDs. Each bond is written by the owner of its lower ID.
-void FixBpmBond::write_intact_vtk() {
+// Every break so far as a segment across the broken contact (bpm_vtk.h).
+void FixBpmBond::write_cracks() {
+  gather_broken();
+  if (comm->me != 0) return;
+  write_step(*crack_series_, bplbm::bpm::crack_polydata(broken_all_, domain->dimension));
+}
+
+// Intact bonds as lines between the two atom centres (nearest images), sorted by atom IDs. Each
+// bond is written by the owner of its lower ID.
+void FixBpmBond::write_intact_bonds() {
+  constexpr int kValues = 8;  // id_a, id_b, x_a, x_b
   std::vector<double> mine;
   double** x = atom->x;
   const int* tag = atom->tag;
@@ -429,63 +414,19 @@ void FixBpmBond::write_intact_vtk() {
       int j = atom->map(id);
       if (j < 0) continue;
       j = domain->closest_image(i, j);
-      const double values[8] = {double(tag[i]), double(id), x[i][0], x[i][1],
-                                x[i][2],        x[j][0],    x[j][1], x[j][2]};
-      mine.insert(mine.end(), values, values + 8);
+      const double values[kValues] = {double(tag[i]), double(id), x[i][0], x[i][1],
+                                      x[i][2],        x[j][0],    x[j][1], x[j][2]};
+      mine.insert(mine.end(), values, values + kValues);
     }
   const std::vector<double> all = gather_to_root(mine);
   if (comm->me != 0) return;
-  const std::size_t n = all.size() / 8;
-  std::vector<std::size_t> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (all[8 * a] != all[8 * b]) return all[8 * a] < all[8 * b];
-    return all[8 * a + 1] < all[8 * b + 1];
+  std::vector<bplbm::bpm::BondLine> lines(all.size() / kValues);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const double* v = &all[kValues * k];
+    lines[k] = {int(v[0]), int(v[1]), {v[2], v[3], v[4]}, {v[5], v[6], v[7]}};
+  }
+  std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) {
+    return a.tag_a != b.tag_a ? a.tag_a < b.tag_a : a.tag_b < b.tag_b;
   });
-  FILE* fp = open_output(vtk_intact_file_);
-  fprintf(fp,
-          "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
-          "byte_order=\"LittleEndian\">\n<PolyData>\n"
-          "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"0\" NumberOfLines=\"%zu\" "
-          "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-          2 * n, n);
-  for (std::size_t k : order) {
-    const double* v = &all[8 * k];
-    fprintf(fp, "%.9g %.9g %.9g\n%.9g %.9g %.9g\n", v[2], v[3], v[4], v[5], v[6], v[7]);
-  }
-  fprintf(fp, "</DataArray>\n</Points>\n<CellData>\n");
-  for (int c = 0; c < 2; ++c) {
-    fprintf(fp, "<DataArray type=\"Int32\" Name=\"%s\" format=\"ascii\">\n",
-            c == 0 ? "id_a" : "id_b");
-    for (std::size_t k : order) fprintf(fp, "%d\n", static_cast<int>(all[8 * k + c]));
-    fprintf(fp, "</DataArray>\n");
-  }
-  fprintf(fp, "</CellData>\n<Lines>\n");
-  fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu %zu\n", 2 * k, 2 * k + 1);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", 2 * (k + 1));
-  fprintf(fp, "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n");
-  close_output(fp, vtk_intact_file_);
-}
-
-// Output files are written to path.tmp and renamed to path when complete, so a reader sees the
-// whole file or the previous one.
-FILE* FixBpmBond::open_output(const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  FILE* fp = fopen(tmp.c_str(), "w");
-  if (!fp) {
-    const std::string msg = "Fix bpm/bond: cannot open vtk file " + tmp;
-    error->one(FLERR, msg.c_str());
-  }
-  return fp;
-}
-
-void FixBpmBond::close_output(FILE* fp, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  if (fclose(fp) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string msg = "Fix bpm/bond: cannot write vtk file " + path;
-    error->one(FLERR, msg.c_str());
-  }
+  write_step(*bond_series_, bplbm::bpm::bond_polydata(lines));
 }

@@ -3,7 +3,8 @@
 // Every pair in contact or bonded is recorded with both of its atoms (partner ID + history, in
 // the orientation of the lower-ID atom), so each rank owns what it needs for its own atoms with
 // newton off, and the records migrate with the atoms and go into restart files. The fix also
-// decides when bonds are made, keeps the global break counters, writes broken bonds as VTK and
+// decides when bonds are made, keeps the global break counters and the break log, writes cracks
+// and intact bonds as .pvd time series (bpm_vtk.h) and
 // applies the pair style's local damping to the summed force in post_force.
 #ifdef FIX_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
@@ -13,12 +14,14 @@ FixStyle(bpm / bond, FixBpmBond)
 #ifndef BPLBM_FIX_BPM_BOND_H
 #define BPLBM_FIX_BPM_BOND_H
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bpm_bond_store.h"
 #include "bpm_cracks.h"
 #include "bpm_force_law.h"
+#include "bpm_vtk.h"
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -84,10 +87,9 @@ class FixBpmBond : public Fix {
   void update_exchange_size();
   void gather_broken();
   std::vector<double> gather_to_root(const std::vector<double>& mine);
-  FILE* open_output(const std::string& path);
-  void close_output(FILE* fp, const std::string& path);
-  void write_vtk();
-  void write_intact_vtk();
+  void write_cracks();
+  void write_intact_bonds();
+  void write_step(bplbm::bpm::PvdSeries& series, const std::string& bytes);
 
   // Local index of atom ID `id` on this rank (owned or ghost), or -1.
   int local_index(int id) const;
@@ -104,8 +106,8 @@ class FixBpmBond : public Fix {
   double broken_tension_ = 0.0, broken_shear_ = 0.0, dropped_ = 0.0;  // this rank's counts
 
   int vtk_every_ = 0;
-  std::string vtk_file_;
-  std::string vtk_intact_file_;                // empty: intact bonds are not written
+  std::unique_ptr<bplbm::bpm::PvdSeries> crack_series_;  // with vtk
+  std::unique_ptr<bplbm::bpm::PvdSeries> bond_series_;   // with vtk ... intact
   std::vector<bplbm::bpm::Break> broken_new_;  // this rank's breaks not yet gathered
   std::vector<bplbm::bpm::Break> broken_all_;  // rank 0: every break so far, sorted
 };

@@ -9,6 +9,12 @@ target_include_directories(bpm_bond_store_unit_test PRIVATE ${PROJECT_SOURCE_DIR
 bplbm_add_gtest(bpm_cracks_unit_test LABELS unit TIMEOUT 60
                 SOURCES cracks_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_cracks.cpp)
 target_include_directories(bpm_cracks_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+if(BPLBM_WITH_VTK)
+  bplbm_add_gtest(bpm_vtk_unit_test LABELS unit TIMEOUT 60
+                  SOURCES vtk_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_vtk.cpp
+                  LIBS lbm VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser)
+  target_include_directories(bpm_vtk_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+endif()
 
 if(NOT TARGET bplbm)  # configured with -DBPLBM_WITH_LIGGGHTS=OFF
   return()
@@ -26,6 +32,7 @@ endfunction()
 bpm_add_run_test(bpm_two_particle_test two_particle_test.cpp validation)
 bpm_add_run_test(bpm_mpi_restart_test mpi_restart_test.cpp mpi validation)
 set_tests_properties(bpm_mpi_restart_test PROPERTIES PROCESSORS 2)
+target_link_libraries(bpm_mpi_restart_test PRIVATE VTK::CommonDataModel VTK::IOXML)
 bpm_add_run_test(bpm_cracks_test cracks_test.cpp mpi)
 set_tests_properties(bpm_cracks_test PROPERTIES PROCESSORS 2)
 bpm_add_run_test(bpm_love_weber_test love_weber_test.cpp mpi validation)
@@ -33,6 +40,7 @@ set_tests_properties(bpm_love_weber_test PROPERTIES PROCESSORS 2)
 bpm_add_run_test(bpm_elastic_test elastic_test.cpp validation)
 bpm_add_run_test(bpm_bond_store_test bond_store_test.cpp unit)
 bpm_add_run_test(bpm_brazilian_test brazilian_test.cpp validation)
+target_link_libraries(bpm_brazilian_test PRIVATE VTK::CommonDataModel VTK::IOXML)
 bpm_add_run_test(bpm_damping_test damping_test.cpp validation)
 
 # The examples of examples/bpm run and write their ParaView output.
@@ -40,7 +48,8 @@ set(BPM_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/bpm)
 add_test(NAME bpm_example_brazilian
          COMMAND sh -c "rm -rf brazilian && mkdir brazilian && cd brazilian && \
                         '$<TARGET_FILE:bplbm>' -in '${BPM_EXAMPLES}/in.brazilian' > log.txt && \
-                        test -s post/cracks.vtp && test -s post/bonds.vtp && test -s post/disc_3000.vtp"
+                        test -s post/cracks.pvd && test -s post/cracks_3000.vtp && test -s post/bonds.pvd && \
+                        test -s post/bonds_3000.vtp && test -s post/disc_3000.vtp"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME bpm_example_bonded_sample
          COMMAND sh -c "rm -rf bonded_sample && mkdir bonded_sample && cd bonded_sample && \

@@ -9,12 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bplbm_run.hpp"
+#include "crack_file.hpp"
 #include "validation_result.hpp"
 
 namespace {
@@ -23,6 +22,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kSpacing = 1.0e-3;
 constexpr double kRadius = 15.0e-3;  // disc radius R: 30 particle diameters across
 constexpr double kCentre = 0.02;
+constexpr int kSteps = 3000;
 
 struct Result {
   double peak_load = 0.0;
@@ -30,15 +30,11 @@ struct Result {
   int broken = 0;
 };
 
-// x coordinates of the broken bonds in a crack.vtp file written by fix bpm/bond.
-std::vector<double> broken_x(const std::string& path) {
-  const std::string text = bplbm_test::read_text(path);
+// x coordinates of the broken bonds in the step-`step` file of the crack series of fix bpm/bond.
+std::vector<double> broken_x(const std::string& dir, int step) {
   std::vector<double> xs;
-  const std::regex re("<Points>\\s*<DataArray[^>]*>([^<]*)<");
-  std::smatch m;
-  if (!std::regex_search(text, m, re)) return xs;
-  std::istringstream in(m[1].str());
-  for (double x, y, z; in >> x >> y >> z;) xs.push_back(x);
+  for (const auto& s : bplbm_test::read_crack_file(dir + "/crack_" + std::to_string(step) + ".vtp"))
+    xs.push_back(s.x[0]);
   return xs;
 }
 
@@ -57,7 +53,7 @@ Result run_disc(const std::string& name, double strength) {
       {"xc", std::to_string(kCentre)},        {"yc", std::to_string(kCentre)},
       {"R", std::to_string(kRadius)},         {"cap", "0.0015"},
       {"v", std::to_string(0.01 * strength)}, {"gamma", "3.0"},
-      {"fn", std::to_string(strength)},       {"steps", "3000"}};
+      {"fn", std::to_string(strength)},       {"steps", std::to_string(kSteps)}};
   EXPECT_EQ(bplbm_test::run_bplbm(name, std::string(BPM_INPUTS) + "/brazilian.in", vars, 1,
                                   /*keep_directory=*/true)
                 .status,
@@ -65,7 +61,7 @@ Result run_disc(const std::string& name, double strength) {
       << "see " << dir;
   for (const auto& row : bplbm_test::read_table(dir + "/load.txt"))
     if (row.size() == 5) r.peak_load = std::max(r.peak_load, row[1]);
-  const auto xs = broken_x(dir + "/crack.vtp");
+  const auto xs = broken_x(dir, kSteps);
   r.broken = static_cast<int>(xs.size());
   int near = 0;
   for (double x : xs)

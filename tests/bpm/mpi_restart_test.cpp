@@ -8,12 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bplbm_run.hpp"
+#include "crack_file.hpp"
 #include "validation_result.hpp"
 
 namespace {
@@ -25,36 +24,12 @@ struct Break {
   double x, y;
 };
 
-// The broken bonds of a broken.vtp file written by fix bpm/bond.
-std::vector<Break> read_breaks(const std::string& path) {
-  const std::string text = bplbm_test::read_text(path);
-  auto array = [&](const std::string& name) {
-    std::vector<double> values;
-    const std::regex re("Name=\"" + name + "\"[^>]*>([^<]*)<");
-    std::smatch m;
-    if (std::regex_search(text, m, re)) {
-      std::istringstream in(m[1].str());
-      for (double v; in >> v;) values.push_back(v);
-    }
-    return values;
-  };
-  std::vector<double> points;
-  {
-    const std::regex re("<Points>\\s*<DataArray[^>]*>([^<]*)<");
-    std::smatch m;
-    if (std::regex_search(text, m, re)) {
-      std::istringstream in(m[1].str());
-      for (double v; in >> v;) points.push_back(v);
-    }
-  }
-  const auto step = array("step"), id_a = array("id_a"), id_b = array("id_b"), mode = array("mode");
+// The broken bonds of the step-`step` file of the broken.pvd series written by fix bpm/bond.
+std::vector<Break> read_breaks(const std::string& dir, int step) {
   std::vector<Break> out;
-  if (step.size() != id_a.size() || step.size() != id_b.size() || step.size() != mode.size() ||
-      points.size() != 3 * step.size())
-    return out;
-  for (std::size_t k = 0; k < step.size(); ++k)
-    out.push_back({long(step[k]), long(id_a[k]), long(id_b[k]), long(mode[k]), points[3 * k],
-                   points[3 * k + 1]});
+  for (const auto& s :
+       bplbm_test::read_crack_file(dir + "/broken_" + std::to_string(step) + ".vtp"))
+    out.push_back({s.step, s.id_a, s.id_b, s.mode, s.x[0], s.x[1]});
   return out;
 }
 
@@ -101,7 +76,7 @@ TEST(BpmMpi, SameBreaksOnOneTwoFourRanks) {
     const std::string name = "np" + std::to_string(ranks);
     const std::string dir = prepare(name);
     ASSERT_EQ(pull(name, 0, ranks), 0) << "see " << dir;
-    runs.push_back(read_breaks(dir + "/broken.vtp"));
+    runs.push_back(read_breaks(dir, kSteps));
     states.push_back(bplbm_test::read_table(dir + "/state.txt"));
   }
   ASSERT_GT(runs[0].size(), 50u) << "the case must break many bonds";
@@ -126,11 +101,11 @@ TEST(BpmRestart, ContinuesIdentically) {
   ASSERT_EQ(pull("full", 0, 1), 0) << "see " << full;
   const std::string split = prepare("split");
   ASSERT_EQ(pull("split", 1, 1), 0) << "see " << split;
-  const auto first_half = read_breaks(split + "/broken.vtp");
+  const auto first_half = read_breaks(split, kSteps / 2);
   ASSERT_EQ(pull("split", 2, 2), 0) << "see " << split;
 
-  const auto reference = read_breaks(full + "/broken.vtp");
-  const auto continued = read_breaks(split + "/broken.vtp");
+  const auto reference = read_breaks(full, kSteps);
+  const auto continued = read_breaks(split, kSteps);
   ASSERT_GT(reference.size(), first_half.size()) << "bonds must also break after the restart";
   ASSERT_FALSE(first_half.empty());
   const auto full_state = bplbm_test::read_table(full + "/state.txt");

@@ -18,6 +18,6 @@ TEST(Examples, HydraulicFractureBreaksBondsNearTheBorehole) {
   EXPECT_NEAR(last[1], 600.0 * 0.03 / 0.04, 10.0);  // the ramped borehole pressure
   EXPECT_GT(last[2], 0.0);                          // fluid was injected
   EXPECT_GT(last[4], 0.0);                          // bonds broke in tension
-  for (const char* file : {"post/fluid.pvd", "post/cracks.vtp"})
+  for (const char* file : {"post/fluid.pvd", "post/cracks.pvd"})
     EXPECT_TRUE(std::ifstream(run.dir + "/" + file).good()) << file;
 }
