@@ -15,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -34,6 +35,14 @@ Array* add_cell_array(vtkPolyData* data, const char* name, std::size_t n) {
   array->SetNumberOfTuples(static_cast<vtkIdType>(n));
   data->GetCellData()->AddArray(array);
   return array;  // held by the cell data
+}
+
+// The two ends of n lines, in double precision.
+vtkSmartPointer<vtkPoints> line_ends(std::size_t n) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(2 * n));
+  return points;
 }
 
 // Lines between point 2k and 2k + 1, k = 0 .. n - 1.
@@ -114,9 +123,7 @@ std::string PvdSeries::collection_xml(const std::vector<Entry>& entries) {
 std::string crack_polydata(const std::vector<Break>& breaks, int dimension) {
   const std::size_t n = breaks.size();
   vtkNew<vtkPolyData> data;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(2 * n));
+  const vtkSmartPointer<vtkPoints> points = line_ends(n);
   auto* mode = add_cell_array<vtkIntArray>(data, "mode", n);
   auto* step = add_cell_array<vtkTypeInt64Array>(data, "step", n);
   auto* time = add_cell_array<vtkDoubleArray>(data, "time", n);
@@ -144,9 +151,7 @@ std::string crack_polydata(const std::vector<Break>& breaks, int dimension) {
 std::string bond_polydata(const std::vector<BondLine>& bonds) {
   const std::size_t n = bonds.size();
   vtkNew<vtkPolyData> data;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(2 * n));
+  const vtkSmartPointer<vtkPoints> points = line_ends(n);
   auto* id_a = add_cell_array<vtkIntArray>(data, "id_a", n);
   auto* id_b = add_cell_array<vtkIntArray>(data, "id_b", n);
   for (std::size_t k = 0; k < n; ++k) {

@@ -73,6 +73,16 @@ ComputeBpmCracks::ComputeBpmCracks(LAMMPS* lmp, int& iarg, int narg, char** arg)
   vector = values_;
 }
 
+// What keeps entry source_index_ of the global vector of `what` from being the pressure ("" if
+// nothing).
+std::string ComputeBpmCracks::vector_entry_problem(const std::string& what, int vector_flag,
+                                                   int size_vector) const {
+  if (!vector_flag) return what + " has no global vector";
+  if (source_index_ > size_vector)
+    return what + "'s vector has only " + std::to_string(size_vector) + " entries";
+  return "";
+}
+
 void ComputeBpmCracks::init() {
   if (modify->n_fixes_style_strict("bpm/bond") != 1)
     error->all(FLERR, "Compute bpm/cracks needs exactly one fix bpm/bond (its break log)");
@@ -93,23 +103,17 @@ void ComputeBpmCracks::init() {
       break;
     case Source::fix:
       source_slot_ = modify->find_fix(id.data());
-      if (source_slot_ < 0)
-        problem = "no fix with ID " + source_id_;
-      else if (!modify->fix[source_slot_]->vector_flag)
-        problem = "fix " + source_id_ + " has no global vector";
-      else if (source_index_ > modify->fix[source_slot_]->size_vector)
-        problem = "fix " + source_id_ + "'s vector has only " +
-                  std::to_string(modify->fix[source_slot_]->size_vector) + " entries";
+      problem = source_slot_ < 0 ? "no fix with ID " + source_id_
+                                 : vector_entry_problem("fix " + source_id_,
+                                                        modify->fix[source_slot_]->vector_flag,
+                                                        modify->fix[source_slot_]->size_vector);
       break;
     case Source::compute:
       source_slot_ = modify->find_compute(id.data());
-      if (source_slot_ < 0)
-        problem = "no compute with ID " + source_id_;
-      else if (!modify->compute[source_slot_]->vector_flag)
-        problem = "compute " + source_id_ + " has no global vector";
-      else if (source_index_ > modify->compute[source_slot_]->size_vector)
-        problem = "compute " + source_id_ + "'s vector has only " +
-                  std::to_string(modify->compute[source_slot_]->size_vector) + " entries";
+      problem = source_slot_ < 0 ? "no compute with ID " + source_id_
+                                 : vector_entry_problem("compute " + source_id_,
+                                                        modify->compute[source_slot_]->vector_flag,
+                                                        modify->compute[source_slot_]->size_vector);
       break;
   }
   if (!problem.empty()) {

@@ -49,6 +49,8 @@ class ComputeBpmCracks : public Compute {
  private:
   enum class Source { none, variable, fix, compute };
 
+  std::string vector_entry_problem(const std::string& what, int vector_flag,
+                                   int size_vector) const;
   double sample_pressure();
 
   class FixBpmBond* store_ = nullptr;
