@@ -322,12 +322,36 @@ void PairBpmContact::compute(int eflag, int vflag) {
   else
     evflag = vflag_fdotr = 0;
 
-  Pass pass = begin_pass();
+  double** x = atom->x;
+  double** v = atom->v;
+  double** f = atom->f;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+  const double* radius = atom->radius;
+  const int* tag = atom->tag;
+  const int* type = atom->type;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  // The set-up evaluation of a run sees the positions of the last step again (or the initial
+  // ones): no tangential displacement has happened since the previous evaluation.
+  const double dt = update->setupflag ? 0.0 : update->dt;
+
+  const bool bonding = store_->bonding_due();
+  const int bond_group = store_->groupbit;
+  const double tolerance = store_->bond_tolerance();
+  const bool sweep = update->setupflag || neighbor->ago == 0;
+  const long stamp = store_->next_stamp();
+  bpm::BondStore& bonds = store_->bonds();
+  long stamped = 0;
+
   const int inum = list->inum;
   const int* ilist = list->ilist;
   const int* numneigh = list->numneigh;
   int** firstneigh = list->firstneigh;
-  if (!pass.cached) {
+
+  const unsigned long layout = bonds.layout();
+  bool cached = !sweep && slots_layout_ == layout;
+  if (!cached) {
     std::size_t entries = 0;
     for (int ii = 0; ii < inum; ++ii) entries += numneigh[ilist[ii]];
     slots_.resize(entries);
@@ -336,190 +360,136 @@ void PairBpmContact::compute(int eflag, int vflag) {
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const int* jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; ++jj, ++slot)
-      evaluate_pair(pass, i, jlist[jj] & NEIGHMASK, slot);
-  }
-  if (pass.sweep) store_->remove_unseen(pass.stamp, pass.stamped);
-  // The indices found are valid if no record moved since the first was taken.
-  slots_layout_ = pass.bonds->layout() == pass.layout ? pass.layout : 0;
-  if (pass.bonding) store_->bonds_made();
-}
+    for (int jj = 0; jj < numneigh[i]; ++jj, ++slot) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // The branches of this loop are chosen by data (which atom has the lower ID, which is a
+      // ghost) and would be mispredicted often: they are computed without branching.
+      const int swap = -static_cast<int>(tag[j] < tag[i]);  // all bits set: a = j
+      const int a = i ^ ((i ^ j) & swap);
+      const int b = i ^ j ^ a;
+      const bool own_a = a < nlocal, own_b = b < nlocal;
+      // Each atom's values read once (the force writes below could alias them for the compiler).
+      const double *xa = x[a], *xb = x[b];
+      const double ra = radius[a], rb = radius[b];
 
-PairBpmContact::Pass PairBpmContact::begin_pass() {
-  Pass e;
-  e.x = atom->x;
-  e.v = atom->v;
-  e.f = atom->f;
-  e.omega = atom->omega;
-  e.torque = atom->torque;
-  e.radius = atom->radius;
-  e.tag = atom->tag;
-  e.type = atom->type;
-  e.mask = atom->mask;
-  e.nlocal = atom->nlocal;
-  // The set-up evaluation of a run sees the positions of the last step again (or the initial
-  // ones): no tangential displacement has happened since the previous evaluation.
-  e.dt = update->setupflag ? 0.0 : update->dt;
-  e.bonds = &store_->bonds();
-  e.bonding = store_->bonding_due();
-  e.bond_group = store_->groupbit;
-  e.tolerance = store_->bond_tolerance();
-  e.sweep = update->setupflag || neighbor->ago == 0;
-  e.stamp = store_->next_stamp();
-  e.layout = e.bonds->layout();
-  e.cached = !e.sweep && slots_layout_ == e.layout;
-  return e;
-}
+      const double del[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
+      const double r = std::sqrt(bpm::dot3(del, del));
+      const double radsum = ra + rb;
+      const double overlap = radsum - r;
 
-namespace {
-
-// Tangential displacement of a's contact point relative to b's in one step: the relative
-// velocity of the contact points (centres plus spin, n from b to a) minus its normal part,
-// times dt.
-inline void tangential_increment(const double n[3], const double* va, const double* vb,
-                                 const double* wa, const double* wb, double ra, double rb,
-                                 double dt, double out[3]) {
-  const double vrel[3] = {va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]};
-  const double vn = bpm::dot3(vrel, n);
-  const double wr[3] = {ra * wa[0] + rb * wb[0], ra * wa[1] + rb * wb[1], ra * wa[2] + rb * wb[2]};
-  out[0] = (vrel[0] - vn * n[0] - (wr[1] * n[2] - wr[2] * n[1])) * dt;
-  out[1] = (vrel[1] - vn * n[1] - (wr[2] * n[0] - wr[0] * n[2])) * dt;
-  out[2] = (vrel[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])) * dt;
-}
-
-}  // namespace
-
-// One neighbor-list entry (i, j): find the pair's history, evaluate the force law, keep or end
-// the history, apply the forces. Forced inline into compute()'s loop: a call per pair costs
-// time, and the compiler then fuses the arithmetic (FMA) differently, changing the last bits.
-[[gnu::always_inline]] inline void PairBpmContact::evaluate_pair(Pass& e, int i, int j,
-                                                                 std::size_t slot) {
-  const int* tag = e.tag;
-  // The branches here are chosen by data (which atom has the lower ID, which is a ghost) and
-  // would be mispredicted often: they are computed without branching.
-  const int swap = -static_cast<int>(tag[j] < tag[i]);  // all bits set: a = j
-  const int a = i ^ ((i ^ j) & swap);
-  const int b = i ^ j ^ a;
-  // Each atom's values read once (the force writes below could alias them for the compiler).
-  const double *xa = e.x[a], *xb = e.x[b];
-  const double ra = e.radius[a], rb = e.radius[b];
-  const double del[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
-  const double r = std::sqrt(bpm::dot3(del, del));
-  const double radsum = ra + rb;
-  const double overlap = radsum - r;
-
-  // The history is p's record (p, the lower index, is owned: ghosts come after the owned
-  // atoms). q's is a copy if q is owned, needed in a sweep (and where p has no record, as then
-  // q has none either). slots_ holds the history's index.
-  const int p = std::min(i, j), q = i ^ j ^ p;
-  const bool own_q = q < e.nlocal;
-  bpm::BondStore& bonds = *e.bonds;
-  bpm::BondStore::Record* rec_p;
-  if (e.cached) {
-    const int index = slots_[slot];
-    rec_p = index < 0 ? nullptr : bonds.at(index);
-  } else {
-    rec_p = bonds.find(p, tag[q]);
-  }
-  const bool look_q = own_q & (e.sweep | !rec_p);
-  bpm::BondStore::Record* rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
-  bpm::BondStore::Record* known = rec_p ? rec_p : rec_q;
-  const bool bond_now = e.bonding && (e.mask[a] & e.mask[b] & e.bond_group) &&
-                        overlap > -e.tolerance * 0.5 * radsum &&
-                        !(known && known->history.state == bpm::PairState::bonded);
-  if (!known && overlap <= 0.0 && !bond_now) {
-    if (!e.cached) slots_[slot] = -1;
-    return;
-  }
-
-  const double rinv = 1.0 / r;
-  const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
-  double dshear[3];
-  tangential_increment(n, e.v[a], e.v[b], e.omega[a], e.omega[b], ra, rb, e.dt, dshear);
-
-  const BondCoeff& coeff = coeff_[e.type[a]][e.type[b]];
-  // Evaluate in place in the record found (or in a fresh history), then copy it to the pair's
-  // other record if this rank owns both atoms.
-  bpm::PairHistory fresh;
-  bpm::PairHistory* h = &fresh;
-  if (bond_now) {
-    fresh = make_bond(coeff, tag[a], tag[b], overlap);
-    dshear[0] = dshear[1] = dshear[2] = 0.0;  // a bond made now carries no load
-  } else if (known) {
-    h = &known->history;
-  }
-  const bpm::PairForce pf = bpm::evaluate(contact_, coeff.bond, *h, n, overlap, dshear);
-
-  const bool own_a = a < e.nlocal;
-  if (pf.broke != bpm::PairState::contact && own_a) {
-    const double lever = rb - 0.5 * overlap;
-    const double point[3] = {xb[0] + lever * n[0], xb[1] + lever * n[1], xb[2] + lever * n[2]};
-    store_->record_break(tag[a], tag[b], pf.broke, point, n, bpm::bond_contact_width(ra, rb));
-  }
-
-  // Keep the history while the pair is bonded or touching. Otherwise (contact ended, or bond
-  // just broken in tension) it ends: in a sweep it is left unstamped and remove_unseen() drops
-  // it, otherwise it is dropped now.
-  const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
-  if (!keep && !e.sweep) {
-    bonds.drop(p, tag[q]);
-    if (own_q) bonds.drop(q, tag[p]);
-    rec_p = rec_q = nullptr;
-  }
-  const bool add = keep & ((rec_p == nullptr) | (look_q & (rec_q == nullptr)));
-  if (add) {
-    if (h != &fresh) {  // add() may move the records
-      fresh = *h;
-      h = &fresh;
-    }
-    if (!rec_p) bonds.add(p, tag[q]);
-    if (look_q && !rec_q) bonds.add(q, tag[p]);
-    rec_p = bonds.find(p, tag[q]);
-    rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
-  }
-  if (bonds.layout() != e.layout) e.cached = false;  // records moved: find them from now on
-  if (!e.cached || add) slots_[slot] = rec_p ? bonds.index_of(rec_p) : -1;
-  // Between builds the history was updated in place, unless it is new.
-  if (e.sweep || h == &fresh)
-    for (bpm::BondStore::Record* rec : {rec_p, rec_q})
-      if (rec) {
-        if (&rec->history != h) rec->history = *h;
-        if (keep && e.sweep) {
-          rec->stamp = e.stamp;
-          ++e.stamped;
-        }
+      // The history is p's record (p, the lower index, is owned: ghosts come after the owned
+      // atoms). q's is a copy if q is owned, needed in a sweep (and where p has no record, as
+      // then q has none either). slots_ holds the history's index.
+      const int p = std::min(i, j), q = i ^ j ^ p;
+      const bool own_q = q < nlocal;
+      bpm::BondStore::Record* rec_p;
+      if (cached) {
+        const int index = slots_[slot];
+        rec_p = index < 0 ? nullptr : bonds.at(index);
+      } else {
+        rec_p = bonds.find(p, tag[q]);
+      }
+      const bool look_q = own_q & (sweep | !rec_p);
+      bpm::BondStore::Record* rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
+      bpm::BondStore::Record* known = rec_p ? rec_p : rec_q;
+      const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
+                            overlap > -tolerance * 0.5 * radsum &&
+                            !(known && known->history.state == bpm::PairState::bonded);
+      if (!known && overlap <= 0.0 && !bond_now) {
+        if (!cached) slots_[slot] = -1;
+        continue;
       }
 
-  apply_force(e, a, b, n, del, pf);
-}
+      const double rinv = 1.0 / r;
+      const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
+      // Relative velocity of a's contact point with respect to b's.
+      const double *va = v[a], *vb = v[b], *wa = omega[a], *wb = omega[b];
+      const double vrel[3] = {va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]};
+      const double vn = bpm::dot3(vrel, n);
+      const double wr[3] = {ra * wa[0] + rb * wb[0], ra * wa[1] + rb * wb[1],
+                            ra * wa[2] + rb * wb[2]};
+      double dshear[3] = {(vrel[0] - vn * n[0] - (wr[1] * n[2] - wr[2] * n[1])) * dt,
+                          (vrel[1] - vn * n[1] - (wr[2] * n[0] - wr[0] * n[2])) * dt,
+                          (vrel[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])) * dt};
 
-// The pair's force on a and b and the torques of its tangential part, -r n x F_t about each
-// centre; energy and virial tallied per pair (newton off: each owned atom gets half).
-[[gnu::always_inline]] inline void PairBpmContact::apply_force(Pass& e, int a, int b,
-                                                               const double n[3],
-                                                               const double del[3],
-                                                               const bpm::PairForce& pf) {
-  const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
-                           pf.fn * n[2] + pf.ft[2]};
-  const double nxft[3] = {n[1] * pf.ft[2] - n[2] * pf.ft[1], n[2] * pf.ft[0] - n[0] * pf.ft[2],
-                          n[0] * pf.ft[1] - n[1] * pf.ft[0]};
-  const double ra = e.radius[a], rb = e.radius[b];
-  const bool own_a = a < e.nlocal, own_b = b < e.nlocal;
-  // A ghost's share goes to a scratch vector (ghost forces are not used with newton off).
-  double scratch[2][3];
-  double* fa = own_a ? e.f[a] : scratch[0];
-  double* ta = own_a ? e.torque[a] : scratch[1];
-  double* fb = own_b ? e.f[b] : scratch[0];
-  double* tb = own_b ? e.torque[b] : scratch[1];
-  for (int k = 0; k < 3; ++k) {
-    fa[k] += force[k];
-    ta[k] -= ra * nxft[k];
+      const BondCoeff& coeff = coeff_[type[a]][type[b]];
+      // Evaluate in place in the record found (or in a fresh history), then copy it to the
+      // pair's other record if this rank owns both atoms.
+      bpm::PairHistory fresh;
+      bpm::PairHistory* h = &fresh;
+      if (bond_now) {
+        fresh = make_bond(coeff, tag[a], tag[b], overlap);
+        dshear[0] = dshear[1] = dshear[2] = 0.0;  // a bond made now carries no load
+      } else if (known) {
+        h = &known->history;
+      }
+      const bpm::PairForce pf = bpm::evaluate(contact_, coeff.bond, *h, n, overlap, dshear);
+
+      if (pf.broke != bpm::PairState::contact && own_a) {
+        const double lever = rb - 0.5 * overlap;
+        const double point[3] = {xb[0] + lever * n[0], xb[1] + lever * n[1], xb[2] + lever * n[2]};
+        store_->record_break(tag[a], tag[b], pf.broke, point, n, bpm::bond_contact_width(ra, rb));
+      }
+
+      // Keep the history while the pair is bonded or touching. Otherwise (contact ended, or bond
+      // just broken in tension) it ends: in a sweep it is left unstamped and remove_unseen()
+      // drops it, otherwise it is dropped now.
+      const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
+      if (!keep && !sweep) {
+        bonds.drop(p, tag[q]);
+        if (own_q) bonds.drop(q, tag[p]);
+        rec_p = rec_q = nullptr;
+      }
+      const bool add = keep & ((rec_p == nullptr) | (look_q & (rec_q == nullptr)));
+      if (add) {
+        if (h != &fresh) {  // add() may move the records
+          fresh = *h;
+          h = &fresh;
+        }
+        if (!rec_p) bonds.add(p, tag[q]);
+        if (look_q && !rec_q) bonds.add(q, tag[p]);
+        rec_p = bonds.find(p, tag[q]);
+        rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
+      }
+      if (bonds.layout() != layout) cached = false;  // records moved: find them from now on
+      if (!cached || add) slots_[slot] = rec_p ? bonds.index_of(rec_p) : -1;
+      // Between builds the history was updated in place, unless it is new.
+      if (sweep || h == &fresh)
+        for (bpm::BondStore::Record* rec : {rec_p, rec_q})
+          if (rec) {
+            if (&rec->history != h) rec->history = *h;
+            if (keep && sweep) {
+              rec->stamp = stamp;
+              ++stamped;
+            }
+          }
+
+      const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
+                               pf.fn * n[2] + pf.ft[2]};
+      // Torque of the tangential force about each centre: -r n x F_t, for a and for b.
+      const double nxft[3] = {n[1] * pf.ft[2] - n[2] * pf.ft[1], n[2] * pf.ft[0] - n[0] * pf.ft[2],
+                              n[0] * pf.ft[1] - n[1] * pf.ft[0]};
+      // A ghost's share goes to a scratch vector (ghost forces are not used with newton off).
+      double scratch[2][3];
+      double* fa = own_a ? f[a] : scratch[0];
+      double* ta = own_a ? torque[a] : scratch[1];
+      double* fb = own_b ? f[b] : scratch[0];
+      double* tb = own_b ? torque[b] : scratch[1];
+      for (int k = 0; k < 3; ++k) {
+        fa[k] += force[k];
+        ta[k] -= ra * nxft[k];
+      }
+      for (int k = 0; k < 3; ++k) {
+        fb[k] -= force[k];
+        tb[k] -= rb * nxft[k];
+      }
+      if (evflag)
+        ev_tally_xyz(a, b, nlocal, 0, pf.energy, 0.0, force[0], force[1], force[2], del[0], del[1],
+                     del[2]);
+    }
   }
-  for (int k = 0; k < 3; ++k) {
-    fb[k] -= force[k];
-    tb[k] -= rb * nxft[k];
-  }
-  if (evflag)
-    ev_tally_xyz(a, b, e.nlocal, 0, pf.energy, 0.0, force[0], force[1], force[2], del[0], del[1],
-                 del[2]);
+  if (sweep) store_->remove_unseen(stamp, stamped);
+  // The indices found are valid if no record moved since the first was taken.
+  slots_layout_ = bonds.layout() == layout ? layout : 0;
+  if (bonding) store_->bonds_made();
 }

@@ -10,10 +10,8 @@ PairStyle(bpm / contact, PairBpmContact)
 #ifndef BPLBM_PAIR_BPM_CONTACT_H
 #define BPLBM_PAIR_BPM_CONTACT_H
 
-#include <cstddef>
 #include <vector>
 
-#include "bpm_bond_store.h"
 #include "bpm_force_law.h"
 #include "pair.h"
 
@@ -36,27 +34,6 @@ class PairBpmContact : public Pair {
     int seed = 0;
   };
 
-  // What one evaluation of compute() reads and keeps for all its pairs.
-  struct Pass {
-    double **x, **v, **f, **omega, **torque;
-    const double* radius;
-    const int *tag, *type, *mask;
-    int nlocal;
-    double dt;
-    bplbm::bpm::BondStore* bonds;
-    bool bonding;  // bond the touching pairs of the bond group in this evaluation
-    int bond_group;
-    double tolerance;
-    bool sweep;  // first evaluation after a neighbor list build (see compute())
-    long stamp, stamped = 0;
-    unsigned long layout;  // the store's layout at the start
-    bool cached;           // the records' indices come from slots_
-  };
-
-  Pass begin_pass();
-  void evaluate_pair(Pass& e, int i, int j, std::size_t slot);
-  void apply_force(Pass& e, int a, int b, const double n[3], const double del[3],
-                   const bplbm::bpm::PairForce& pf);
   void allocate();
   void check_timestep();
   bplbm::bpm::PairHistory make_bond(const BondCoeff& c, int tag_a, int tag_b, double overlap) const;
