@@ -2,10 +2,10 @@
 //
 // Every pair in contact or bonded is recorded with both of its atoms (partner ID + history, in
 // the orientation of the lower-ID atom), so each rank owns what it needs for its own atoms with
-// newton off, and the records migrate with the atoms and go into restart files. The fix also
-// decides when bonds are made, keeps the global break counters and the break log, writes cracks
-// and intact bonds as .pvd time series (bpm_vtk.h) and
-// applies the pair style's local damping to the summed force in post_force.
+// newton off, and the records migrate with the atoms and go into restart files (the store itself
+// is bpm_bond_store.h). The fix also decides when bonds are made, keeps the global break counters
+// and the break log, writes cracks and intact bonds as .pvd time series (bpm_vtk.h) and applies
+// the pair style's local damping to the summed force in post_force.
 #ifdef FIX_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
 FixStyle(bpm / bond, FixBpmBond)
