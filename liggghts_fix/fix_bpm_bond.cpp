@@ -334,13 +334,17 @@ const std::vector<Break>& FixBpmBond::gathered_breaks() {
   return broken_all_;
 }
 
+// Global restart data: -kValuesPerBreak (marks this layout), whether bonds were made, the
+// tension/shear/drop totals, the number of breaks and the break log. Files written before the
+// log kept normals and widths start with bonds_made (0 or 1) and have 8 values per break.
 void FixBpmBond::write_restart(FILE* fp) {
   double counts[4];
   global_counts(counts);
   gather_broken();
   if (comm->me != 0) return;
-  std::vector<double> list = {double(bonds_made_), counts[1], counts[2], counts[3],
-                              double(broken_all_.size())};
+  std::vector<double> list = {
+      -double(kValuesPerBreak),  double(bonds_made_), counts[1], counts[2], counts[3],
+      double(broken_all_.size())};
   for (const Break& b : broken_all_) bplbm::bpm::pack_break(b, list);
   const int bytes = static_cast<int>(list.size() * sizeof(double));  // Modify reads bytes
   fwrite(&bytes, sizeof(int), 1, fp);
@@ -348,7 +352,9 @@ void FixBpmBond::write_restart(FILE* fp) {
 }
 
 void FixBpmBond::restart(char* buf) {
-  const double* list = reinterpret_cast<double*>(buf);
+  const double* all = reinterpret_cast<double*>(buf);
+  const bool old_layout = all[0] >= 0.0;
+  const double* list = old_layout ? all : all + 1;
   bonds_made_ = static_cast<int>(list[0]);
   // The totals go to rank 0; global_counts() sums over ranks.
   broken_tension_ = comm->me == 0 ? list[1] : 0.0;
@@ -357,8 +363,24 @@ void FixBpmBond::restart(char* buf) {
   broken_all_.clear();
   if (comm->me != 0) return;
   const int n = static_cast<int>(list[4]);
-  for (int k = 0; k < n; ++k)
-    broken_all_.push_back(bplbm::bpm::unpack_break(&list[5 + k * kValuesPerBreak]));
+  const double* log = list + 5;
+  for (int k = 0; k < n; ++k) {
+    if (!old_layout) {
+      broken_all_.push_back(bplbm::bpm::unpack_break(log + k * kValuesPerBreak));
+      continue;
+    }
+    const double* v = log + 8 * k;  // IDs, mode, step, time, contact point
+    broken_all_.push_back(
+        {int(v[0]), int(v[1]), int(v[2]), long(v[3]), v[4], {v[5], v[6], v[7]}, {0, 0, 0}, 0.0});
+  }
+  if (old_layout && n > 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg,
+             "Fix bpm/bond: the restart file's %d broken bonds have no contact normal and width "
+             "(written by an older bplbm): they count with width 0 in compute bpm/cracks",
+             n);
+    error->warning(FLERR, msg);
+  }
 }
 
 // ---------------------------------------------------------------- VTK output of the bonds
