@@ -13,6 +13,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -37,11 +38,11 @@ Array* add_cell_array(vtkPolyData* data, const char* name, std::size_t n) {
   return array;  // held by the cell data
 }
 
-// The two ends of n lines, in double precision.
-vtkSmartPointer<vtkPoints> line_ends(std::size_t n) {
+// `count` points in double precision.
+vtkSmartPointer<vtkPoints> double_points(std::size_t count) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(2 * n));
+  points->SetNumberOfPoints(static_cast<vtkIdType>(count));
   return points;
 }
 
@@ -123,7 +124,7 @@ std::string PvdSeries::collection_xml(const std::vector<Entry>& entries) {
 std::string crack_polydata(const std::vector<Break>& breaks, int dimension) {
   const std::size_t n = breaks.size();
   vtkNew<vtkPolyData> data;
-  const vtkSmartPointer<vtkPoints> points = line_ends(n);
+  const vtkSmartPointer<vtkPoints> points = double_points(2 * n);
   auto* mode = add_cell_array<vtkIntArray>(data, "mode", n);
   auto* step = add_cell_array<vtkTypeInt64Array>(data, "step", n);
   auto* time = add_cell_array<vtkDoubleArray>(data, "time", n);
@@ -148,10 +149,43 @@ std::string crack_polydata(const std::vector<Break>& breaks, int dimension) {
   return encode(data);
 }
 
+std::string grain_polydata(const std::vector<Grain>& grains) {
+  const std::size_t n = grains.size();
+  vtkNew<vtkPolyData> data;
+  const vtkSmartPointer<vtkPoints> points = double_points(n);
+  vtkNew<vtkCellArray> vertices;
+  const auto point_array = [&](auto array, const char* name, int components) {
+    array->SetName(name);
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    data->GetPointData()->AddArray(array);
+    return array;
+  };
+  auto id = point_array(vtkSmartPointer<vtkIntArray>::New(), "id", 1);
+  auto type = point_array(vtkSmartPointer<vtkIntArray>::New(), "type", 1);
+  auto radius = point_array(vtkSmartPointer<vtkDoubleArray>::New(), "radius", 1);
+  auto velocity = point_array(vtkSmartPointer<vtkDoubleArray>::New(), "velocity", 3);
+  auto bonds = point_array(vtkSmartPointer<vtkIntArray>::New(), "intact_bonds", 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Grain& g = grains[k];
+    points->SetPoint(static_cast<vtkIdType>(k), g.x);
+    const vtkIdType vertex = static_cast<vtkIdType>(k);
+    vertices->InsertNextCell(1, &vertex);
+    id->SetValue(k, g.id);
+    type->SetValue(k, g.type);
+    radius->SetValue(k, g.radius);
+    velocity->SetTuple(k, g.v);
+    bonds->SetValue(k, g.intact_bonds);
+  }
+  data->SetPoints(points);
+  data->SetVerts(vertices);
+  return encode(data);
+}
+
 std::string bond_polydata(const std::vector<BondLine>& bonds) {
   const std::size_t n = bonds.size();
   vtkNew<vtkPolyData> data;
-  const vtkSmartPointer<vtkPoints> points = line_ends(n);
+  const vtkSmartPointer<vtkPoints> points = double_points(2 * n);
   auto* id_a = add_cell_array<vtkIntArray>(data, "id_a", n);
   auto* id_b = add_cell_array<vtkIntArray>(data, "id_b", n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -167,6 +201,10 @@ std::string bond_polydata(const std::vector<BondLine>& bonds) {
 #else
 
 std::string crack_polydata(const std::vector<Break>&, int) {
+  throw std::runtime_error("bplbm was built without VTK (BPLBM_WITH_VTK=OFF): no .vtp output");
+}
+
+std::string grain_polydata(const std::vector<Grain>&) {
   throw std::runtime_error("bplbm was built without VTK (BPLBM_WITH_VTK=OFF): no .vtp output");
 }
 

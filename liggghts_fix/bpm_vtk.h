@@ -17,6 +17,18 @@ struct BondLine {
   double a[3], b[3];
 };
 
+// A grain (particle) at its centre.
+struct Grain {
+  int id, type;
+  double x[3], v[3];
+  double radius;
+  int intact_bonds;
+};
+
+// Grains as vertices at their centres, point data id, type, radius, velocity, intact_bonds.
+// Returns the .vtp file's bytes.
+std::string grain_polydata(const std::vector<Grain>& grains);
+
 // The breaks as line segments across the broken contact: centred on the contact point,
 // perpendicular to the contact normal (2D: in the xy plane; 3D: along n x z, or n x x where n is
 // along z), as long as the contact width. Cell data: mode (2 tension, 3 shear), step, time,

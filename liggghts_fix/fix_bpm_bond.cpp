@@ -65,9 +65,13 @@ FixBpmBond::FixBpmBond(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) 
       if (vtk_every_ <= 0) error->all(FLERR, "Illegal fix bpm/bond command: vtk N needs N > 0");
       crack_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 2]);
       iarg += 3;
-      if (iarg + 1 < narg && strcmp(arg[iarg], "intact") == 0) {
-        bond_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 1]);
-        iarg += 2;
+      for (; iarg + 1 < narg; iarg += 2) {  // optional: intact FILE2, grains FILE3
+        if (strcmp(arg[iarg], "intact") == 0)
+          bond_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 1]);
+        else if (strcmp(arg[iarg], "grains") == 0)
+          grain_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 1]);
+        else
+          break;
       }
     } else {
       char msg[256];
@@ -383,11 +387,12 @@ void FixBpmBond::restart(char* buf) {
   }
 }
 
-// ---------------------------------------------------------------- VTK output of the bonds
+// ---------------------------------------------------------------- VTK output
 
 void FixBpmBond::end_of_step() {
   write_cracks();
   if (bond_series_) write_intact_bonds();
+  if (grain_series_) write_grains();
 }
 
 void FixBpmBond::post_run() {
@@ -451,4 +456,35 @@ void FixBpmBond::write_intact_bonds() {
     return a.tag_a != b.tag_a ? a.tag_a < b.tag_a : a.tag_b < b.tag_b;
   });
   write_step(*bond_series_, bplbm::bpm::bond_polydata(lines));
+}
+
+// The atoms of the fix group at their centres, sorted by atom ID, with their intact bonds.
+void FixBpmBond::write_grains() {
+  constexpr int kValues = 10;  // id, type, x, v, radius, intact bonds
+  std::vector<double> mine;
+  double** x = atom->x;
+  double** v = atom->v;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double values[kValues] = {double(atom->tag[i]),
+                                    double(atom->type[i]),
+                                    x[i][0],
+                                    x[i][1],
+                                    x[i][2],
+                                    v[i][0],
+                                    v[i][1],
+                                    v[i][2],
+                                    atom->radius[i],
+                                    double(intact_bonds(i))};
+    mine.insert(mine.end(), values, values + kValues);
+  }
+  const std::vector<double> all = gather_to_root(mine);
+  if (comm->me != 0) return;
+  std::vector<bplbm::bpm::Grain> grains(all.size() / kValues);
+  for (std::size_t k = 0; k < grains.size(); ++k) {
+    const double* g = &all[kValues * k];
+    grains[k] = {int(g[0]), int(g[1]), {g[2], g[3], g[4]}, {g[5], g[6], g[7]}, g[8], int(g[9])};
+  }
+  std::sort(grains.begin(), grains.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  write_step(*grain_series_, bplbm::bpm::grain_polydata(grains));
 }

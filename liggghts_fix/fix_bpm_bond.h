@@ -89,6 +89,7 @@ class FixBpmBond : public Fix {
   std::vector<double> gather_to_root(const std::vector<double>& mine);
   void write_cracks();
   void write_intact_bonds();
+  void write_grains();
   void write_step(bplbm::bpm::PvdSeries& series, const std::string& bytes);
 
   // Local index of atom ID `id` on this rank (owned or ghost), or -1.
@@ -108,6 +109,7 @@ class FixBpmBond : public Fix {
   int vtk_every_ = 0;
   std::unique_ptr<bplbm::bpm::PvdSeries> crack_series_;  // with vtk
   std::unique_ptr<bplbm::bpm::PvdSeries> bond_series_;   // with vtk ... intact
+  std::unique_ptr<bplbm::bpm::PvdSeries> grain_series_;  // with vtk ... grains
   std::vector<bplbm::bpm::Break> broken_new_;  // this rank's breaks not yet gathered
   std::vector<bplbm::bpm::Break> broken_all_;  // rank 0: every break so far, sorted
 };

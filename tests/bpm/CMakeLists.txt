@@ -49,7 +49,8 @@ add_test(NAME bpm_example_brazilian
          COMMAND sh -c "rm -rf brazilian && mkdir brazilian && cd brazilian && \
                         '$<TARGET_FILE:bplbm>' -in '${BPM_EXAMPLES}/in.brazilian' > log.txt && \
                         test -s post/cracks.pvd && test -s post/cracks_3000.vtp && test -s post/bonds.pvd && \
-                        test -s post/bonds_3000.vtp && test -s post/disc_3000.vtp"
+                        test -s post/bonds_3000.vtp && test -s post/grains.pvd && \
+                        test -s post/grains_3000.vtp && test -s post/disc_3000.vtp"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME bpm_example_bonded_sample
          COMMAND sh -c "rm -rf bonded_sample && mkdir bonded_sample && cd bonded_sample && \

@@ -12,6 +12,8 @@
 #include "bpm_vtk.h"
 #include "crack_file.hpp"
 
+#include <vtkPointData.h>
+
 namespace bpm = bplbm::bpm;
 
 namespace {
@@ -109,6 +111,31 @@ TEST(BpmVtkUnit, BondsAreLinesBetweenCentres) {
   data->GetPoint(3, p);
   EXPECT_EQ(p[0], 1.5);
   EXPECT_EQ(p[1], 0.8);
+}
+
+TEST(BpmVtkUnit, GrainsAreVerticesWithTheirData) {
+  const std::vector<bpm::Grain> grains = {{4, 1, {0.1, 0.2, 0.0}, {1.0, -2.0, 0.0}, 5e-4, 6},
+                                          {9, 2, {0.3, 0.2, 0.0}, {0.0, 0.5, 0.0}, 7e-4, 0}};
+  const std::string dir = temp_dir("grains");
+  bpm::PvdSeries series(dir + "/grains.pvd");
+  const std::string path = series.write(7, 0.5, bpm::grain_polydata(grains));
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* data = reader->GetOutput();
+  ASSERT_EQ(data->GetNumberOfPoints(), 2);
+  EXPECT_EQ(data->GetNumberOfVerts(), 2);
+  vtkPointData* pd = data->GetPointData();
+  for (const char* name : {"id", "type", "radius", "velocity", "intact_bonds"})
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
+  EXPECT_EQ(pd->GetArray("id")->GetTuple1(1), 9.0);
+  EXPECT_EQ(pd->GetArray("type")->GetTuple1(1), 2.0);
+  EXPECT_EQ(pd->GetArray("radius")->GetTuple1(0), 5e-4);
+  EXPECT_EQ(pd->GetArray("intact_bonds")->GetTuple1(0), 6.0);
+  EXPECT_EQ(pd->GetArray("velocity")->GetComponent(0, 1), -2.0);
+  double p[3];
+  data->GetPoint(1, p);
+  EXPECT_EQ(p[0], 0.3);
 }
 
 // The .pvd lists the steps written, in order; a step written again (end of run) or an earlier
