@@ -1,6 +1,6 @@
 // Whole-token number reading for our styles' arguments, without LIGGGHTS: "1-e4", "1.0e-4e3",
-// "nan", "inf", "1e999", "1e-320" (below the normal range) and "4294967297" (for an int) are
-// refused instead of being read as something else. Each function returns an empty string on
+// "nan", "inf", "1e999", "1e-320" (below the normal range), "0x1p-13" and "4294967297" (for an int)
+// are refused instead of being read as something else. Each function returns an empty string on
 // success, else what is wrong with the token ("is not a number", "is not finite", ...), for the
 // caller's message.
 #ifndef BPLBM_CHECKED_NUMBER_H
@@ -10,6 +10,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 namespace bplbm {
@@ -23,6 +24,8 @@ inline std::string read_real(const char* token, double& value) {
   if (end == token || *end != '\0') return "is not a number";
   if (errno == ERANGE) return "is out of the range of a double";
   if (!std::isfinite(v)) return "is not finite";
+  for (const char* c = token; *c; ++c)  // decimal only: no hexadecimal floats
+    if (!std::strchr("0123456789+-.eE", *c)) return "is not a number";
   value = v;
   return "";
 }

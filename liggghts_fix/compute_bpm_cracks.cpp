@@ -13,6 +13,7 @@
 #include "force.h"
 #include "input.h"
 #include "modify.h"
+#include "style_args.h"
 #include "update.h"
 #include "variable.h"
 
@@ -22,22 +23,14 @@ using namespace LAMMPS_NS;
 ComputeBpmCracks::ComputeBpmCracks(LAMMPS* lmp, int& iarg, int narg, char** arg)
     : Compute(lmp, iarg, narg, arg) {
   const int dims = domain->dimension;
-  while (iarg < narg) {
-    if (strcmp(arg[iarg], "centre") == 0 || strcmp(arg[iarg], "center") == 0) {
-      if (iarg + dims >= narg) {
-        char msg[160];
-        snprintf(msg, sizeof msg,
-                 "Illegal compute bpm/cracks command: centre needs %d coordinates (%s)", dims,
-                 dims == 2 ? "X Y" : "X Y Z");
-        error->all(FLERR, msg);
-      }
-      for (int d = 0; d < dims; ++d) centre_[d] = force->numeric(FLERR, arg[iarg + 1 + d]);
-      iarg += 1 + dims;
-    } else if (strcmp(arg[iarg], "pressure") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR,
-                   "Illegal compute bpm/cracks command: pressure needs v_NAME, f_ID[N] or c_ID[N]");
-      const std::string ref = arg[iarg + 1];
+  bplbm::StyleArgs args(lmp, "compute bpm/cracks", narg, arg, iarg);
+  while (!args.done()) {
+    const char* key = args.word("keyword");
+    if (!strcmp(key, "centre") || !strcmp(key, "center")) {
+      static const char* const names[3] = {"centre X", "centre Y", "centre Z"};
+      for (int d = 0; d < dims; ++d) centre_[d] = args.number(names[d]);
+    } else if (!strcmp(key, "pressure")) {
+      const std::string ref = args.word("pressure");
       const std::size_t open = ref.find('['), close = ref.find(']');
       if (ref.compare(0, 2, "v_") == 0 && ref.size() > 2 && open == std::string::npos) {
         source_ = Source::variable;
@@ -46,27 +39,18 @@ ComputeBpmCracks::ComputeBpmCracks(LAMMPS* lmp, int& iarg, int narg, char** arg)
                  open != std::string::npos && open > 2 && close == ref.size() - 1) {
         source_ = ref[0] == 'f' ? Source::fix : Source::compute;
         source_id_ = ref.substr(2, open - 2);
-        source_index_ = atoi(ref.substr(open + 1, close - open - 1).c_str());
-        if (source_index_ < 1) {
-          const std::string msg = "Illegal compute bpm/cracks command: pressure " + ref +
-                                  ": the vector index must be >= 1";
-          error->all(FLERR, msg.c_str());
-        }
+        const std::string index = ref.substr(open + 1, close - open - 1);
+        if (!bplbm::read_int(index.c_str(), source_index_).empty() || source_index_ < 1)
+          args.fail("pressure %s: the vector index must be a whole number >= 1", ref.c_str());
       } else {
-        const std::string msg = "Illegal compute bpm/cracks command: pressure " + ref +
-                                " must be v_NAME (equal-style variable), f_ID[N] or c_ID[N]";
-        error->all(FLERR, msg.c_str());
+        args.fail("pressure %s must be v_NAME (equal-style variable), f_ID[N] or c_ID[N]",
+                  ref.c_str());
       }
-      iarg += 2;
     } else {
-      char msg[200];
-      snprintf(msg, sizeof msg,
-               "Illegal compute bpm/cracks command: unknown keyword '%s' (allowed: centre, "
-               "pressure)",
-               arg[iarg]);
-      error->all(FLERR, msg);
+      args.fail("unknown keyword '%s' (allowed: centre, pressure)", key);
     }
   }
+  iarg = narg;
   vector_flag = 1;
   size_vector = entries;
   extvector = 0;

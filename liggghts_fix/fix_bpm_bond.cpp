@@ -13,6 +13,7 @@
 #include "error.h"
 #include "force.h"
 #include "modify.h"
+#include "style_args.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -25,61 +26,30 @@ FixBpmBond::FixBpmBond(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) 
   if (atom->map_style == 0)
     error->all(FLERR, "Fix bpm/bond requires 'atom_modify map array' (bond partners by ID)");
 
-  for (int iarg = 3; iarg < narg;) {
-    if (strcmp(arg[iarg], "create") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal fix bpm/bond command: create needs setup|step N|none");
-      int next = iarg + 1;
-      if (strcmp(arg[next], "at") == 0) ++next;  // "create at setup" reads as in the issue
-      if (next >= narg)
-        error->all(FLERR, "Illegal fix bpm/bond command: create needs setup|step N|none");
-      if (strcmp(arg[next], "setup") == 0) {
-        creation_ = Creation::setup;
-        iarg = next + 1;
-      } else if (strcmp(arg[next], "step") == 0) {
-        if (next + 1 >= narg)
-          error->all(FLERR, "Illegal fix bpm/bond command: create step needs N");
-        creation_ = Creation::step;
-        creation_step_ = force->inumeric(FLERR, arg[next + 1]);
-        if (creation_step_ < 0)
-          error->all(FLERR, "Illegal fix bpm/bond command: create step N needs N >= 0");
-        iarg = next + 2;
-      } else if (strcmp(arg[next], "none") == 0) {
-        creation_ = Creation::none;
-        iarg = next + 1;
-      } else {
-        error->all(FLERR, "Illegal fix bpm/bond command: create must be setup, step N or none");
-      }
-    } else if (strcmp(arg[iarg], "tolerance") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal fix bpm/bond command: tolerance needs a value");
-      tolerance_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (tolerance_ < 0.0)
-        error->all(
-            FLERR,
-            "Illegal fix bpm/bond command: tolerance must be >= 0 (a fraction of the mean radius)");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "vtk") == 0) {
-      if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix bpm/bond command: vtk needs N file");
-      vtk_every_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (vtk_every_ <= 0) error->all(FLERR, "Illegal fix bpm/bond command: vtk N needs N > 0");
-      crack_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 2]);
-      iarg += 3;
-      for (; iarg + 1 < narg; iarg += 2) {  // optional: intact FILE2, grains FILE3
-        if (strcmp(arg[iarg], "intact") == 0)
-          bond_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 1]);
-        else if (strcmp(arg[iarg], "grains") == 0)
-          grain_series_ = std::make_unique<bplbm::bpm::PvdSeries>(arg[iarg + 1]);
+  bplbm::StyleArgs args(lmp, "fix bpm/bond", narg, arg, 3);
+  while (!args.done()) {
+    const char* key = args.word("keyword");
+    if (!strcmp(key, "create")) {
+      args.accept("at");  // "create at setup" reads as English
+      creation_ = args.choice<Creation>(
+          "create",
+          {{"setup", Creation::setup}, {"step", Creation::step}, {"none", Creation::none}});
+      if (creation_ == Creation::step) creation_step_ = args.integer_at_least("create step N", 0);
+    } else if (!strcmp(key, "tolerance")) {
+      tolerance_ = args.at_least("tolerance (a fraction of the mean radius)", 0);
+    } else if (!strcmp(key, "vtk")) {
+      vtk_every_ = args.integer_at_least("vtk N", 1);
+      crack_series_ = std::make_unique<bplbm::bpm::PvdSeries>(args.word("vtk file"));
+      for (;;) {  // optional: intact FILE2, grains FILE3
+        if (args.accept("intact"))
+          bond_series_ = std::make_unique<bplbm::bpm::PvdSeries>(args.word("vtk intact file"));
+        else if (args.accept("grains"))
+          grain_series_ = std::make_unique<bplbm::bpm::PvdSeries>(args.word("vtk grains file"));
         else
           break;
       }
     } else {
-      char msg[256];
-      snprintf(
-          msg, sizeof msg,
-          "Illegal fix bpm/bond command: unknown keyword '%s' (allowed: create, tolerance, vtk)",
-          arg[iarg]);
-      error->all(FLERR, msg);
+      args.fail("unknown keyword '%s' (allowed: create, tolerance, vtk)", key);
     }
   }
 

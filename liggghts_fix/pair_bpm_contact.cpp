@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -19,26 +20,11 @@
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "style_args.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 namespace bpm = bplbm::bpm;
-
-namespace {
-
-double parse_positive(LAMMPS_NS::Force* force, LAMMPS_NS::Error* error, const char* style,
-                      const char* key, const char* value, bool allow_zero) {
-  const double v = force->numeric(FLERR, value);
-  if (v < 0.0 || (!allow_zero && v == 0.0)) {
-    char msg[256];
-    snprintf(msg, sizeof msg, "Illegal %s command: %s = %s must be %s", style, key, value,
-             allow_zero ? ">= 0" : "> 0");
-    error->all(FLERR, msg);
-  }
-  return v;
-}
-
-}  // namespace
 
 PairBpmContact::PairBpmContact(LAMMPS* lmp) : Pair(lmp) {
   single_enable = 0;
@@ -66,120 +52,77 @@ void PairBpmContact::allocate() {
 
 // pair_style bpm/contact contact linear|hertz kn KN kt KT friction MU [damping local ALPHA]
 void PairBpmContact::settings(int narg, char** arg) {
-  const char* style = "pair_style bpm/contact";
-  bool have[4] = {false, false, false, false};
+  bplbm::StyleArgs args(lmp, "pair_style bpm/contact", narg, arg, 0);
+  bool have_model = false, have_kn = false, have_kt = false, have_mu = false;
   local_damping_ = 0.0;
-  for (int iarg = 0; iarg < narg; iarg += 2) {
-    if (strcmp(arg[iarg], "damping") == 0) {
-      if (iarg + 2 >= narg || strcmp(arg[iarg + 1], "local") != 0)
-        error->all(FLERR, "Illegal pair_style bpm/contact command: damping local ALPHA");
-      local_damping_ = force->numeric(FLERR, arg[iarg + 2]);
-      if (local_damping_ < 0.0 || local_damping_ >= 1.0) {
-        char msg[160];
-        snprintf(msg, sizeof msg,
-                 "Illegal %s command: damping local ALPHA needs 0 <= ALPHA < 1, got %g", style,
-                 local_damping_);
-        error->all(FLERR, msg);
-      }
-      ++iarg;
-      continue;
-    }
-    if (iarg + 1 >= narg) {
-      char msg[160];
-      snprintf(msg, sizeof msg, "Illegal %s command: keyword '%s' needs a value", style, arg[iarg]);
-      error->all(FLERR, msg);
-    }
-    const char* key = arg[iarg];
-    const char* value = arg[iarg + 1];
-    if (strcmp(key, "contact") == 0) {
-      if (strcmp(value, "linear") == 0)
-        contact_.model = bpm::ContactModel::linear;
-      else if (strcmp(value, "hertz") == 0)
-        contact_.model = bpm::ContactModel::hertz;
-      else
-        error->all(FLERR,
-                   "Illegal pair_style bpm/contact command: contact must be linear or hertz");
-      have[0] = true;
-    } else if (strcmp(key, "kn") == 0) {
-      contact_.kn = parse_positive(force, error, style, key, value, false);
-      have[1] = true;
-    } else if (strcmp(key, "kt") == 0) {
-      contact_.kt = parse_positive(force, error, style, key, value, false);
-      have[2] = true;
-    } else if (strcmp(key, "friction") == 0) {
-      contact_.mu = parse_positive(force, error, style, key, value, true);
-      have[3] = true;
+  while (!args.done()) {
+    const char* key = args.word("keyword");
+    if (!strcmp(key, "contact")) {
+      contact_.model = args.choice<bpm::ContactModel>(
+          "contact", {{"linear", bpm::ContactModel::linear}, {"hertz", bpm::ContactModel::hertz}});
+      have_model = true;
+    } else if (!strcmp(key, "kn")) {
+      contact_.kn = args.greater("kn", 0);
+      have_kn = true;
+    } else if (!strcmp(key, "kt")) {
+      contact_.kt = args.greater("kt", 0);
+      have_kt = true;
+    } else if (!strcmp(key, "friction")) {
+      contact_.mu = args.at_least("friction", 0);
+      have_mu = true;
+    } else if (!strcmp(key, "damping")) {
+      if (!args.accept("local")) args.fail("damping needs the form damping local ALPHA");
+      local_damping_ = args.number("damping local ALPHA");
+      if (!(local_damping_ >= 0.0 && local_damping_ < 1.0))
+        args.fail("damping local ALPHA needs 0 <= ALPHA < 1, got %g", local_damping_);
     } else {
-      char msg[200];
-      snprintf(msg, sizeof msg,
-               "Illegal %s command: unknown keyword '%s' (allowed: contact, kn, kt, friction, "
-               "damping)",
-               style, key);
-      error->all(FLERR, msg);
+      args.fail("unknown keyword '%s' (allowed: contact, kn, kt, friction, damping)", key);
     }
   }
-  if (!(have[0] && have[1] && have[2] && have[3]))
-    error->all(FLERR,
-               "Illegal pair_style bpm/contact command: needs contact linear|hertz kn KN kt KT "
-               "friction MU");
+  if (!(have_model && have_kn && have_kt && have_mu))
+    args.fail("needs contact linear|hertz kn KN kt KT friction MU (missing:%s%s%s%s)",
+              have_model ? "" : " contact", have_kn ? "" : " kn", have_kt ? "" : " kt",
+              have_mu ? "" : " friction");
 }
 
 // pair_coeff I J bond_kn KNB bond_kt KTB bond_fn FBN bond_fs FBS [spread weibull M seed S]
 void PairBpmContact::coeff(int narg, char** arg) {
-  const char* style = "pair_coeff (bpm/contact)";
   if (narg < 2) error->all(FLERR, "Incorrect args for pair coefficients: need I J and keywords");
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   force->bounds(arg[0], atom->ntypes, ilo, ihi);
   force->bounds(arg[1], atom->ntypes, jlo, jhi);
 
+  bplbm::StyleArgs args(lmp, "pair_coeff (bpm/contact)", narg, arg, 2);
   BondCoeff c;
-  bool have[4] = {false, false, false, false};
-  for (int iarg = 2; iarg < narg;) {
-    const char* key = arg[iarg];
-    if (strcmp(key, "spread") == 0) {
-      if (iarg + 4 >= narg || strcmp(arg[iarg + 1], "weibull") != 0 ||
-          strcmp(arg[iarg + 3], "seed") != 0)
-        error->all(FLERR, "Illegal pair_coeff bpm/contact command: spread weibull M seed S");
-      c.weibull_shape = parse_positive(force, error, style, "weibull M", arg[iarg + 2], false);
-      c.seed = force->inumeric(FLERR, arg[iarg + 4]);
-      if (c.seed <= 10000)
-        error->all(FLERR, "Illegal pair_coeff bpm/contact command: seed must be a prime > 10000");
-      iarg += 5;
-      continue;
-    }
-    if (iarg + 1 >= narg) {
-      char msg[160];
-      snprintf(msg, sizeof msg, "Illegal %s command: keyword '%s' needs a value", style, key);
-      error->all(FLERR, msg);
-    }
-    const char* value = arg[iarg + 1];
-    if (strcmp(key, "bond_kn") == 0) {
-      c.bond.kn = parse_positive(force, error, style, key, value, false);
-      have[0] = true;
-    } else if (strcmp(key, "bond_kt") == 0) {
-      c.bond.kt = parse_positive(force, error, style, key, value, false);
-      have[1] = true;
-    } else if (strcmp(key, "bond_fn") == 0) {
-      c.bond.fn = parse_positive(force, error, style, key, value, false);
-      have[2] = true;
-    } else if (strcmp(key, "bond_fs") == 0) {
-      c.bond.fs = parse_positive(force, error, style, key, value, false);
-      have[3] = true;
+  bool have_kn = false, have_kt = false, have_fn = false, have_fs = false;
+  while (!args.done()) {
+    const char* key = args.word("keyword");
+    if (!strcmp(key, "bond_kn")) {
+      c.bond.kn = args.greater("bond_kn", 0);
+      have_kn = true;
+    } else if (!strcmp(key, "bond_kt")) {
+      c.bond.kt = args.greater("bond_kt", 0);
+      have_kt = true;
+    } else if (!strcmp(key, "bond_fn")) {
+      c.bond.fn = args.greater("bond_fn", 0);
+      have_fn = true;
+    } else if (!strcmp(key, "bond_fs")) {
+      c.bond.fs = args.greater("bond_fs", 0);
+      have_fs = true;
+    } else if (!strcmp(key, "spread")) {
+      if (!args.accept("weibull")) args.fail("spread needs the form spread weibull M seed S");
+      c.weibull_shape = args.greater("weibull M", 0);
+      if (!args.accept("seed")) args.fail("spread needs the form spread weibull M seed S");
+      c.seed = args.integer_at_least("seed (a prime > 10000)", 10001);
     } else {
-      char msg[220];
-      snprintf(msg, sizeof msg,
-               "Illegal %s command: unknown keyword '%s' (allowed: bond_kn, bond_kt, bond_fn, "
-               "bond_fs, spread)",
-               style, key);
-      error->all(FLERR, msg);
+      args.fail("unknown keyword '%s' (allowed: bond_kn, bond_kt, bond_fn, bond_fs, spread)", key);
     }
-    iarg += 2;
   }
-  if (!(have[0] && have[1] && have[2] && have[3]))
-    error->all(FLERR,
-               "Illegal pair_coeff bpm/contact command: needs bond_kn KNB bond_kt KTB bond_fn FBN "
-               "bond_fs FBS");
+  if (!(have_kn && have_kt && have_fn && have_fs))
+    args.fail("needs bond_kn KNB bond_kt KTB bond_fn FBN bond_fs FBS (missing:%s%s%s%s)",
+              have_kn ? "" : " bond_kn", have_kt ? "" : " bond_kt", have_fn ? "" : " bond_fn",
+              have_fs ? "" : " bond_fs");
 
   int count = 0;
   for (int i = ilo; i <= ihi; ++i)
@@ -189,6 +132,17 @@ void PairBpmContact::coeff(int narg, char** arg) {
       ++count;
     }
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair selected");
+}
+
+// Two atoms at (nearly) the same position have no contact normal: stop instead of a NaN force.
+void PairBpmContact::coincident_atoms(int tag_a, int tag_b, double r) {
+  char msg[256];
+  snprintf(msg, sizeof msg,
+           "Pair bpm/contact: atoms %d and %d are %g apart, at the same position: no contact "
+           "normal; check the input positions (create_atoms twice, read_data duplicates)",
+           tag_a, tag_b, r);
+  error->one(FLERR, msg);
+  std::abort();  // error->one does not return
 }
 
 void PairBpmContact::init_style() {
@@ -400,6 +354,7 @@ void PairBpmContact::compute(int eflag, int vflag) {
         continue;
       }
 
+      if (r <= 1e-9 * radsum) coincident_atoms(tag[a], tag[b], r);
       const double rinv = 1.0 / r;
       const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
       // Relative velocity of a's contact point with respect to b's.

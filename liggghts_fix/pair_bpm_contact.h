@@ -35,6 +35,7 @@ class PairBpmContact : public Pair {
   };
 
   void allocate();
+  [[noreturn]] void coincident_atoms(int tag_a, int tag_b, double r);
   void check_timestep();
   bplbm::bpm::PairHistory make_bond(const BondCoeff& c, int tag_a, int tag_b, double overlap) const;
 

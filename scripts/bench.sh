@@ -18,6 +18,7 @@ benchmarks=(
   "mpirun --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1 $b/tests/mpi/mpi_scaling_benchmark"
   "$root/bench/bpm_vs_hertz.sh --bplbm $b/bplbm"  # pair bpm/contact vs gran hertz/history
   "$b/bench/imb/imb_cover"                        # IMB sweep cost vs covered fraction
+  "$b/bench/skip_features"                       # what a feature that is off costs
   "$b/bench/cavity3d 128 200"                     # lid-driven cavity 128^3 in MLUPS (all threads)
   "mpirun --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1 $b/bench/cavity3d 128 200"
   "$root/bench/hydrofrac_quick.sh --bplbm $b/bplbm"  # coupled run: time split, 1 vs 2 ranks

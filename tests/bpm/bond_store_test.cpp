@@ -51,9 +51,9 @@ TEST(BpmInput, ClearErrors) {
   EXPECT_NE(log_of("stiff", stiff).find("exceeds the critical time step"), std::string::npos);
   bplbm_test::Vars create = vars;
   create[4].second = "sometimes";
-  EXPECT_NE(log_of("create", create).find("create must be setup, step N or none"),
+  EXPECT_NE(log_of("create", create).find("create = sometimes is not one of setup, step, none"),
             std::string::npos);
   bplbm_test::Vars model = vars;
   model[0].second = "hooke";
-  EXPECT_NE(log_of("model", model).find("contact must be linear or hertz"), std::string::npos);
+  EXPECT_NE(log_of("model", model).find("contact = hooke is not one of linear, hertz"), std::string::npos);
 }

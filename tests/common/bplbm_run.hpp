@@ -44,7 +44,7 @@ inline Run run_bplbm(const std::string& name, const std::string& script, const V
   if (ranks > 1)
     cmd << BPLBM_MPIEXEC << " --allow-run-as-root --oversubscribe -np " << ranks << " ";
   cmd << "'" << BPLBM_BINARY << "' -in '" << script << "' -log log.txt";
-  for (const auto& [key, value] : vars) cmd << " -var " << key << " " << value;
+  for (const auto& [key, value] : vars) cmd << " -var " << key << " '" << value << "'";
   cmd << " > screen.txt 2>&1";
   run.status = std::system(cmd.str().c_str());
   run.text = read_text(run.dir + "/screen.txt");

@@ -36,7 +36,8 @@ set(bad_cases
   "shrink_wrap|needs a box of fixed size"
   "grain_larger_than_box|exceeds the box length 0.002 along y"
   "vtk_not_a_directory|cannot use VTK output directory 'notadir': not a directory"
-  "checkpoint_unwritable|checkpoint failed: cannot create")
+  "checkpoint_unwritable|checkpoint failed: cannot create"
+  "coincident_grains|are 0 apart, at the same position")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)

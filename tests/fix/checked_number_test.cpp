@@ -16,7 +16,7 @@ TEST(CheckedNumber, ReadsWholeFiniteTokens) {
 }
 
 TEST(CheckedNumber, RefusesWhatOthersReadAsSomethingElse) {
-  for (const char* bad : {"1-e4", "1.0e-4e3", "1e-4x", "abc", "", " ", "1,5"}) {
+  for (const char* bad : {"1-e4", "1.0e-4e3", "1e-4x", "abc", "", " ", "1,5", "0x1p-13"}) {
     double v = 7;
     EXPECT_EQ(bplbm::read_real(bad, v), std::string(*bad ? "is not a number" : "is empty")) << bad;
     EXPECT_EQ(v, 7.0) << bad;  // untouched on failure

@@ -20,6 +20,9 @@
 namespace {
 
 const std::string inputs = BPLBM_INPUTS;
+std::string inputs_dir_bad() {
+  return inputs + "/../bad";
+}
 
 struct GravityRun {
   double with_gravity = NAN, after_unfix = NAN, later = NAN;
@@ -161,7 +164,7 @@ TEST(FixLbImbReliability, SigkillRestartReproducesTheUninterruptedRun) {
   ASSERT_EQ(std::system(launch.c_str()), 0);
   // Kill it once a restart file past the middle of the run is there.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!exists(dir + "/settle.250.restart") && std::chrono::steady_clock::now() < deadline)
+  while (!exists(dir + "/settle.2000.restart") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_EQ(std::system(("kill -9 $(cat '" + dir + "/pid') 2>/dev/null; sleep 0.2").c_str()), 0);
   ASSERT_EQ(bplbm_test::read_text(dir + "/screen.txt").find("final x"), std::string::npos)
@@ -182,7 +185,7 @@ TEST(FixLbImbReliability, SigkillRestartReproducesTheUninterruptedRun) {
     resumed_from = step;
     break;
   }
-  ASSERT_GE(resumed_from, 250) << "no usable restart file after the kill";
+  ASSERT_GE(resumed_from, 2000) << "no usable restart file after the kill";
   EXPECT_EQ(worst, 0.0);
   problems += pvd_problems(dir, "post/fluid.pvd");
   EXPECT_TRUE(bplbm::report_absolute(
@@ -190,8 +193,8 @@ TEST(FixLbImbReliability, SigkillRestartReproducesTheUninterruptedRun) {
       bplbm::JsonLine()
           .add("resumed_from_step", double(resumed_from))
           .add("source",
-               "settling disc, restart every 50 of 400 steps, SIGKILL after step "
-               "250, read_restart of the newest complete restart file")
+               "settling disc, restart every 500 of 4000 steps, SIGKILL after step "
+               "2000, read_restart of the newest complete restart file")
           .add("command", "ctest -R fix_lb_imb_reliability")));
   EXPECT_TRUE(bplbm::report_absolute(
       "pvd_valid_after_kill", "problems", double(problems), 0.0, 0.0, clock.seconds(),
@@ -200,6 +203,88 @@ TEST(FixLbImbReliability, SigkillRestartReproducesTheUninterruptedRun) {
                "post/fluid.pvd after SIGKILL and after the restarted run: whole XML, "
                "every listed file present")
           .add("command", "ctest -R fix_lb_imb_reliability")));
+}
+
+// Bad input on 1 and 2 ranks: each run must fail with an ERROR line holding `message`, without a
+// crash; returns the number of (case, rank count) runs that did.
+struct BadInput {
+  std::string script;  // in tests/fix/bad
+  bplbm_test::Vars vars;
+  std::string message;
+};
+
+int stopped_with_message(const std::string& key, const std::vector<BadInput>& inputs) {
+  const std::string bad = inputs_dir_bad();
+  int good = 0, k = 0;
+  for (const BadInput& in : inputs)
+    for (int ranks : {1, 2}) {
+      bplbm_test::Vars vars = in.vars;
+      vars.push_back({"dir", bad});
+      const auto run =
+          bplbm_test::run_bplbm(key + std::to_string(k++), bad + "/" + in.script, vars, ranks);
+      const bool ok = run.status != 0 && run.text.find("ERROR") != std::string::npos &&
+                      run.text.find(in.message) != std::string::npos &&
+                      run.text.find("Segmentation") == std::string::npos;
+      EXPECT_TRUE(ok) << in.script << " on " << ranks << " rank(s), expected '" << in.message
+                      << "':\n"
+                      << bplbm_test::tail(run.text);
+      good += ok;
+    }
+  return good;
+}
+
+void report_bad_inputs(const std::string& key, const std::vector<BadInput>& inputs,
+                       const std::string& what) {
+  bplbm::Stopwatch clock;
+  const int runs = 2 * int(inputs.size());
+  const int good = stopped_with_message(key, inputs);
+  EXPECT_TRUE(bplbm::report_absolute(
+      key, "runs_without_the_error", double(runs - good), 0.0, 0.0, clock.seconds(),
+      bplbm::JsonLine()
+          .add("runs", runs)
+          .add("source", what + "; 1 and 2 ranks: an ERROR line naming the problem, no crash")
+          .add("command", "ctest -R fix_lb_imb_reliability")));
+}
+
+TEST(FixLbImbReliability, ADeletedSourceRegionIsAnError) {
+  report_bad_inputs("region_delete_error",
+                    {{"region_deleted.in", {}, "source region hole no longer exists"}},
+                    "region delete of a source region between two runs");
+}
+
+TEST(FixLbImbReliability, CoincidentGrainsAreAnError) {
+  report_bad_inputs("coincident_grains_error",
+                    {{"coincident_grains.in", {}, "are 0 apart, at the same position"}},
+                    "two bonded grains at one position (pair_style bpm/contact)");
+}
+
+TEST(FixLbImbReliability, UnwritableOutputIsAnError) {
+  report_bad_inputs(
+      "readonly_output_error",
+      {{"vtk_not_a_directory.in", {}, "cannot use VTK output directory 'notadir': not a directory"},
+       {"checkpoint_unwritable.in", {}, "checkpoint failed: cannot create"}},
+      "VTK directory that is a file, checkpoint into a missing directory");
+}
+
+// Numbers that strtod/atof-based readers take as something else, each in fix lb/imb's dx.
+TEST(FixLbImbReliability, NumbersAreReadWholeAndFinite) {
+  const std::string fluid = " nu 1.0e-6 rho 1000 dt_lb 1.0e-3";
+  std::vector<BadInput> inputs;
+  for (const char* token : {"1-e4", "1.0e-4e3", "1e-4x", "0x1p-13", "abc"})
+    inputs.push_back({"args.in",
+                      {{"args", std::string("dx ") + token + fluid}},
+                      std::string("dx = ") + token + " is not a number"});
+  for (const char* token : {"nan", "inf"})
+    inputs.push_back({"args.in",
+                      {{"args", std::string("dx ") + token + fluid}},
+                      std::string("dx = ") + token + " is not finite"});
+  inputs.push_back({"args.in", {{"args", "dx 1e-400" + fluid}}, "is out of the range"});
+  inputs.push_back({"args.in",
+                    {{"args", "dx 1.0e-4" + fluid + " guard 4294967297"}},
+                    "guard N = 4294967297 does not fit in an int"});
+  inputs.push_back({"args.in", {{"args", "dx 1.0e-12" + fluid}}, "more than 1073741824"});
+  report_bad_inputs("number_parsing", inputs,
+                    "malformed, non-finite, out-of-range numbers and counts in fix lb/imb");
 }
 
 }  // namespace
