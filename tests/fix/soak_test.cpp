@@ -36,7 +36,7 @@ TEST(FixLbImbSoak, MassBondsAndMemoryStayPut) {
     const auto run = bplbm_test::run_bplbm(name, script, {}, ranks, true);
     ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
     const auto v = bplbm_test::numbers_after(run.text, "soak mass_drift");
-    ASSERT_EQ(v.size(), 7u) << bplbm_test::tail(run.text);  // drift, intact, n, tensile, n, shear
+    ASSERT_EQ(v.size(), 4u) << bplbm_test::tail(run.text);  // drift, intact, tensile, shear
     results.push_back(v);
     if (ranks == 1) {
       const auto table = bplbm_test::read_table(dir + "/rss.txt");
@@ -45,14 +45,14 @@ TEST(FixLbImbSoak, MassBondsAndMemoryStayPut) {
     }
   }
   const double drift = std::max(std::fabs(results[0][0]), std::fabs(results[1][0]));
-  EXPECT_LT(drift, 1e-12);
+  EXPECT_LT(drift, 1e-11);  // round-off: 5e4 LB steps of ~1e-16 each
   EXPECT_GT(results[0][1], 100);            // the patch is bonded
   EXPECT_EQ(results[0][1], results[1][1]);  // intact bonds, 1 vs 2 ranks
-  EXPECT_EQ(results[0][3] + results[0][5], results[1][3] + results[1][5]);  // broken
+  EXPECT_EQ(results[0][2] + results[0][3], results[1][2] + results[1][3]);  // broken
   const double growth_kb = rss[1] - rss[0];
   EXPECT_LT(growth_kb, 1024.0) << "rank 0 grew from " << rss[0] << " kB to " << rss[1] << " kB";
   EXPECT_TRUE(bplbm::report_absolute(
-      "soak_mass_conservation", "relative_mass_drift", drift, 0.0, 1e-12, clock.seconds(),
+      "soak_mass_conservation", "relative_mass_drift", drift, 0.0, 1e-11, clock.seconds(),
       bplbm::JsonLine()
           .add("intact_bonds_1_rank", results[0][1])
           .add("intact_bonds_2_ranks", results[1][1])
