@@ -3,7 +3,9 @@
 // number of intact bonds of each atom. Documentation: doc/compute_bpm_bond.txt.
 #ifdef COMPUTE_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
+// clang-format off
 ComputeStyle(bpm/bond,ComputeBpmBond)
+// clang-format on
 #else
 
 #ifndef BPLBM_COMPUTE_BPM_BOND_H

@@ -7,7 +7,9 @@
 // applies the pair style's local damping to the summed force in post_force.
 #ifdef FIX_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
-FixStyle(bpm / bond, FixBpmBond)
+// clang-format off
+FixStyle(bpm/bond,FixBpmBond)
+// clang-format on
 #else
 
 #ifndef BPLBM_FIX_BPM_BOND_H

@@ -2,7 +2,9 @@
    the Noble-Torczynski immersed moving boundary. Doc page: doc/fix_lb_imb.txt. */
 #ifdef FIX_CLASS
 
-FixStyle(lb / imb, FixLbImb)
+// clang-format off
+FixStyle(lb/imb,FixLbImb)
+// clang-format on
 
 #else
 

@@ -4,7 +4,9 @@
 // fix bpm/bond. Documentation: doc/pair_bpm_contact.txt.
 #ifdef PAIR_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
-PairStyle(bpm / contact, PairBpmContact)
+// clang-format off
+PairStyle(bpm/contact,PairBpmContact)
+// clang-format on
 #else
 
 #ifndef BPLBM_PAIR_BPM_CONTACT_H
