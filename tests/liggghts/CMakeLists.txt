@@ -17,6 +17,13 @@ add_test(NAME bplbm_help_lists_styles
                  ${PROJECT_SOURCE_DIR}/liggghts_fix/styles.h)
 set_tests_properties(bplbm_help_lists_styles PROPERTIES LABELS unit TIMEOUT 60)
 
+# Every *Style(...) line of liggghts_fix/ names a style without spaces that `bplbm -h` lists
+# (LIGGGHTS's Make.sh registers in-tree builds from these lines).
+add_test(NAME bplbm_help_lists_style_lines
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style_lines_in_help.sh $<TARGET_FILE:bplbm>
+                 ${PROJECT_SOURCE_DIR}/liggghts_fix bplbm)
+set_tests_properties(bplbm_help_lists_style_lines PROPERTIES LABELS unit TIMEOUT 60)
+
 # A wrong style name still gives LIGGGHTS's own error and a failing exit status.
 add_test(NAME bplbm_unknown_style_error
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh $<TARGET_FILE:bplbm>
