@@ -21,6 +21,18 @@ fi
 version=$(cat "$src/version_liggghts.txt")
 [ "$version" = 3.8.0 ] || echo "WARNING: LIGGGHTS version $version, these patches were made for 3.8.0" >&2
 
+# True when none of the lines PATCH removes is left in its file: the tree (e.g. Debian's source
+# package, which carries its own patches) fixed that code another way.
+fixed_otherwise() {
+  local file
+  file=$tree/$(sed -n 's|^+++ b/||p' "$1" | head -n 1)
+  [ -f "$file" ] || return 1
+  awk 'FNR == NR { if (/^-([^-]|$)/) { l = substr($0, 2); gsub(/[ \t]/, "", l); if (l != "") removed[l] = 1 }
+                   next }
+       { l = $0; gsub(/[ \t]/, "", l); if (l in removed) left = 1 }
+       END { exit left }' "$1" "$file"
+}
+
 # 1. Fixes for the compiler: skip a patch already in the tree (e.g. an earlier run).
 for p in "$here"/liggghts-3.8.0/*.patch; do
   name=$(basename "$p")
@@ -29,6 +41,8 @@ for p in "$here"/liggghts-3.8.0/*.patch; do
   elif patch -p1 -d "$tree" --dry-run -s -f <"$p" >/dev/null 2>&1; then
     patch -p1 -d "$tree" -s -f --no-backup-if-mismatch <"$p"
     echo "applied: $name"
+  elif fixed_otherwise "$p"; then
+    echo "not needed (the tree already changed that code): $name"
   else
     echo "ERROR: $name applies neither forward nor backward to $tree: see its first line for" \
       "what it fixes and fix that by hand, or start from a clean LIGGGHTS-PUBLIC 3.8.0" >&2

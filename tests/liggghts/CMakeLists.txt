@@ -42,3 +42,14 @@ foreach(np 1 2)
     PASS_REGULAR_EXPRESSION "registration: all styles ran after clear"
     FAIL_REGULAR_EXPRESSION "ERROR")
 endforeach()
+
+# patches/README.md's in-tree route: Debian's LIGGGHTS source package (or $BPLBM_LIGGGHTS_TREE)
+# + patches/install_into.sh + `make bplbm`, thermo identical to bplbm's on 1 and 2 ranks.
+# Builds all of LIGGGHTS (an hour on 2 busy cores without ccache): label `intree`, which
+# scripts/run_tests.sh leaves out unless asked for; scripts/validate.sh (not --quick) runs it.
+add_test(NAME liggghts_in_tree_build
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_tree_build.sh $<TARGET_FILE:bplbm>
+                 $<TARGET_FILE:compare_numbers> ${MPIEXEC_EXECUTABLE}
+                 ${CMAKE_CURRENT_BINARY_DIR}/in_tree_build)
+set_tests_properties(liggghts_in_tree_build PROPERTIES
+  LABELS "validation;heavy;intree" TIMEOUT 7200 PROCESSORS 2 RUN_SERIAL ON)
