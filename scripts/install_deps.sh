@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libvtk9-dev
   libgtest-dev libbenchmark-dev
   cmake g++ make
+  patch dpkg-dev  # patches/install_into.sh; dpkg-source for the in-tree test's source package
 )
 
 missing=()
