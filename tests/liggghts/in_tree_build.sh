@@ -17,6 +17,13 @@ mkdir -p "$work"
 tree=$work/liggghts
 rm -rf "$tree"
 
+# The first of its arguments that is a file (an unmatched glob gives nothing).
+first_file() {
+  local f
+  for f in "$@"; do [ -f "$f" ] && { echo "$f"; return; }; done
+  return 0
+}
+
 # True when some apt source already serves deb-src (one-line or deb822 format).
 have_deb_src() {
   grep -qsE '^[[:space:]]*(deb-src[[:space:]]|Types:.*deb-src)' /etc/apt/sources.list \
@@ -40,7 +47,7 @@ bookworm_mirror() {
 debian_source() {
   local apt=$work/apt
   mkdir -p "$apt"
-  if ! ls "$apt"/liggghts_*.dsc >/dev/null 2>&1; then
+  if [ -z "$(first_file "$apt"/liggghts_*.dsc)" ]; then
     if ! have_deb_src; then
       local mirror
       mirror=$(bookworm_mirror)
@@ -55,10 +62,11 @@ debian_source() {
       echo "in_tree_build: apt-get source could not fetch every file of the package"
   fi
   local dsc orig debian
-  dsc=$(ls "$apt"/liggghts_*.dsc | head -n 1)
-  orig=$(ls "$apt"/liggghts_*.orig.tar.* 2>/dev/null | head -n 1)
-  debian=$(ls "$apt"/liggghts_*.debian.tar.* 2>/dev/null | head -n 1)
-  [ -n "$orig" ] || { echo "in_tree_build: apt-get source liggghts fetched no source tarball" >&2; exit 1; }
+  dsc=$(first_file "$apt"/liggghts_*.dsc)
+  orig=$(first_file "$apt"/liggghts_*.orig.tar.*)
+  debian=$(first_file "$apt"/liggghts_*.debian.tar.*)
+  [ -n "$dsc" ] && [ -n "$orig" ] ||
+    { echo "in_tree_build: apt-get source liggghts fetched no .dsc or no source tarball" >&2; exit 1; }
   # The tarballs as the package's .dsc lists them (apt checks this on download; we reuse files).
   local f
   for f in "$orig" $debian; do
