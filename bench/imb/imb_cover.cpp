@@ -7,8 +7,9 @@
 // solver run in pairs of rounds in ABBA order (plain, coupled, coupled, plain), each pair gives
 // one ratio, and the result is the median over the pairs (with the extremes). JSON lines on
 // stdout (and appended to $BPLBM_JSONL).
-// Run: build/bench/imb/imb_cover [--quick] [--pairs N] [--steps N] [--cpu-time]
-// --steps: steps per round; --cpu-time measures the process CPU time (all threads) instead of
+// Run: build/bench/imb/imb_cover [--quick] [--pairs N] [--steps N] [--cpu-time] [--mapping-only]
+// --steps: steps per round (the mapping rounds: a tenth of it); --mapping-only: the mapping
+// cases alone (to profile them); --cpu-time measures the process CPU time (all threads) instead of
 // wall-clock time (with OMP_NUM_THREADS=1: the A/B measure on a loaded machine).
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #ifdef _OPENMP
@@ -124,11 +126,13 @@ Comparison compare(S& plain, S& coupled, int pairs, int steps) {
 
 int main(int argc, char** argv) {
   int steps = 200, pairs = 7;
+  bool mapping_only = false;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--steps") == 0 && a + 1 < argc) steps = std::atoi(argv[++a]);
     if (std::strcmp(argv[a], "--pairs") == 0 && a + 1 < argc) pairs = std::atoi(argv[++a]);
     if (std::strcmp(argv[a], "--cpu-time") == 0) use_cpu_time = true;
     if (std::strcmp(argv[a], "--quick") == 0) pairs = 3;
+    if (std::strcmp(argv[a], "--mapping-only") == 0) mapping_only = true;
   }
   if (steps < 1 || pairs < 1) {
     std::fprintf(stderr, "imb_cover: --steps and --pairs must be >= 1\n");
@@ -140,13 +144,11 @@ int main(int argc, char** argv) {
 
   lbm::Solver<lbm::D2Q9> plain({n, n, 1}, cfg);
   const double cells = double(n) * n;
-  double plain_step = 0;
-  for (int percent : {0, 10, 40}) {
+  for (int percent : mapping_only ? std::vector<int>{} : std::vector<int>{0, 10, 40}) {
     lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
     lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
     const auto discs = map_covering(imb, percent / 100.0);
     const Comparison c = compare(plain, fluid, pairs, steps);
-    plain_step = c.plain_step;
     const double ratio = c.median();
     // The IMB sweep's share of the step in absolute terms: the step less the plain kernel's
     // time for the cells the bulk still updates, per covered cell.
@@ -173,25 +175,52 @@ int main(int argc, char** argv) {
         .add("target", percent == 0 ? "1.0" : (percent == 40 ? "<= 1.6" : "-"))
         .emit();
   }
-  // Mapping (coverage + flags) time per coupling step against the number of particles.
+  // Mapping (set_particles: coverage, packs and flags) time per coupling step against the number
+  // of particles, every particle moved by 0.3 cells before each mapping, relative to the plain
+  // step in ABBA rounds (plain, mapping, mapping, plain) like the coupled steps above.
   for (double cover : {0.01, 0.04, 0.16, 0.4}) {
     lbm::Solver<lbm::D2Q9> fluid({n, n, 1}, cfg);
     lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
     const double radius = 4.0;  // per_row from the discs' area fraction
     auto discs = disc_grid(static_cast<int>(n / (radius * std::sqrt(pi / cover))), radius);
-    const int repeats = 20;
-    const double t0 = now();
-    for (int r = 0; r < repeats; ++r) {
-      for (auto& p : discs) p.centre[0] += 0.3;  // moved: the covered cells change
-      imb.set_particles(discs);
+    const auto mapping_time = [&](int repeats) {
+      const double t0 = now();
+      for (int r = 0; r < repeats; ++r) {
+        for (auto& p : discs) p.centre[0] += 0.3;  // moved: the covered cells change
+        imb.set_particles(discs);
+      }
+      return (now() - t0) / repeats;
+    };
+    const int repeats = std::max(1, steps / 10), plain_steps = std::max(1, steps / 10);
+    mapping_time(repeats);  // warm-up
+    plain.run(plain_steps);
+    std::vector<double> ratios;
+    double mapping = 0, plain_mean = 0;
+    for (int k = 0; k < pairs; ++k) {
+      const double a0 = time_per_step(plain, plain_steps);
+      const double b = mapping_time(repeats) + mapping_time(repeats);
+      const double a1 = time_per_step(plain, plain_steps);
+      ratios.push_back(b / (a0 + a1));
+      mapping += 0.5 * b / pairs;
+      plain_mean += 0.5 * (a0 + a1) / pairs;
     }
-    const double mapping = (now() - t0) / repeats;
+    std::sort(ratios.begin(), ratios.end());
+    const long particles = static_cast<long>(discs.size());
+    const std::string target = particles == 2025 ? "<= 1.0" : (particles == 784 ? "<= 0.4" : "-");
     bplbm::JsonLine()
         .add("case", "imb_mapping_" + std::to_string(discs.size()))
-        .add("particles", static_cast<long>(discs.size()))
+        .add("particles", particles)
         .add("covered_cells", static_cast<long>(imb.covered_cells()))
         .add("mapping_s_per_coupling_step", mapping)
-        .add("mapping_relative_to_plain_step", mapping / plain_step)
+        .add("mapping_relative_to_plain_step", ratios[ratios.size() / 2])
+        .add("ratio_min", ratios.front())
+        .add("ratio_max", ratios.back())
+        .add("plain_s_per_step", plain_mean)
+        .add("pairs", pairs)
+        .add("mappings_per_round", repeats)
+        .add("clock", use_cpu_time ? "process CPU time" : "wall-clock")
+        .add("threads", threads())
+        .add("target", target)
         .emit();
   }
   return 0;
