@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "lbm/lattice.hpp"
@@ -18,6 +19,10 @@ class CoupledFluidOn final : public CoupledFluid {
                  const mpi::Decomposition& decomposition)
       : fluid_(comm, decomposition, setup.fluid), imb_(init_faces(setup), setup.weighting) {
     solver().initialize_uniform(setup.initial_density, setup.initial_velocity);
+    if (!std::isfinite(setup.remap_tolerance))
+      throw std::invalid_argument("lbm::CoupledFluid: remap_tolerance = " +
+                                  std::to_string(setup.remap_tolerance) + " must be finite");
+    imb_.set_remap_tolerance(setup.remap_tolerance);
     solver().add_sweep([this](Solver<L>& s) { apply_sources(s); });  // after the IMB sweep
   }
 

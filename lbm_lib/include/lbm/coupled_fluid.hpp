@@ -42,6 +42,10 @@ struct CoupledFluidSetup {
   FluidConfig fluid;
   FaceSpecs faces;
   imb::Weighting weighting = imb::Weighting::noble_torczynski;
+  // Grains whose centre and radius moved by at most this many cells since they were last mapped
+  // keep their coverage (ImmersedBoundary::set_remap_tolerance): 0 skips exactly unchanged grains
+  // (bitwise the same results), < 0 maps every grain at every step.
+  double remap_tolerance = 0.0;
   double initial_density = 1.0;
   std::array<double, 3> initial_velocity{0, 0, 0};
 };

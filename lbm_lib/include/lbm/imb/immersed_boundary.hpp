@@ -27,10 +27,14 @@
 #ifndef LBM_IMB_IMMERSED_BOUNDARY_HPP
 #define LBM_IMB_IMMERSED_BOUNDARY_HPP
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -86,7 +90,16 @@ class ImmersedBoundary {
       domain.size[a] = std::as_const(solver_).block().global_size()[a];
       domain.periodic[a] = solver_.faces()[2 * a].type == BoundaryType::periodic;
     }
-    coverage_.build(domain, particles_);
+    // The block's cells, widened in x to whole lines (which lines share cells is global).
+    CellWindow window;
+    for (int a = 0; a < 3; ++a) {
+      window.lo[a] = static_cast<int>(std::as_const(solver_).block().offset()[a]);
+      window.hi[a] = window.lo[a] + std::as_const(solver_).block().extent()[a];
+    }
+    window.lo[0] = window.lo[0] / W * W;
+    window.hi[0] = (window.hi[0] + W - 1) / W * W;
+    find_kept();
+    coverage_.build(domain, particles_, window, kept_.data());
     previous_index_.swap(cell_index_);
     cell_index_.clear();
     build_packs();
@@ -99,6 +112,15 @@ class ImmersedBoundary {
     loads_.assign(particles_.size(), ParticleLoad{});
     for (std::size_t p = 0; p < particles_.size(); ++p) loads_[p].id = particles_[p].id;
   }
+
+  // A particle whose centre and radius each differ by at most `cells` (lattice cells, >= 0) from
+  // those it was last mapped with (matched by id) keeps that coverage, lever arms included; its
+  // velocities are refreshed. The default 0 keeps only exactly unchanged particles: the result
+  // is bitwise that of mapping every particle; < 0 maps every particle at every call.
+  void set_remap_tolerance(double cells) { remap_tolerance_ = cells; }
+  double remap_tolerance() const { return remap_tolerance_; }
+  // Particles the last set_particles mapped (the others kept their coverage).
+  int mapped_particles() const { return coverage_.mapped_particles(); }
 
   // Force and torque on each particle (in the order given to set_particles) from the last step.
   const std::vector<ParticleLoad>& loads() const { return loads_; }
@@ -155,9 +177,11 @@ class ImmersedBoundary {
   // Lays out the lines of W cells (aligned in global x) that hold covered cells as packs, in
   // increasing block index, with their per-lane inputs; lists the block indices they update
   // (cell_index_), the load segments (one per particle and pack) and each particle's segments.
+  // A line that one run alone meets is filled from it directly (B of a whole cell computed once);
+  // other lines collect each covered cell's shares.
   void build_packs() {
     const Block<L, T>& block = std::as_const(solver_).block();
-    const auto& cells = coverage_.cells();
+    const auto& runs = coverage_.runs();
     const auto& lo = block.offset();
     const auto& n = block.extent();
     packs_.clear();
@@ -166,35 +190,38 @@ class ImmersedBoundary {
     pack_share_end_.clear();
     segment_particle_.clear();
     covered_cells_ = 0;
-    for (std::size_t c = 0; c < cells.size();) {
-      // The covered cells [c, e) of one line: same row, global x in [x0, x0 + W).
-      const auto& g = cells[c].cell;
-      const long x0 = g[0] / W * W;
-      std::size_t e = c + 1;
-      while (e < cells.size() && cells[e].cell[1] == g[1] && cells[e].cell[2] == g[2] &&
-             cells[e].cell[0] < x0 + W)
-        ++e;
-      const int y = static_cast<int>(g[1] - lo[1]), z = static_cast<int>(g[2] - lo[2]);
-      if (y < 0 || y >= n[1] || z < 0 || z >= n[2]) {
-        c = e;
-        continue;
-      }
-      const long x_begin = std::max<long>(x0 - lo[0], 0);
-      const long x_end = std::min<long>(x0 + W - lo[0], n[0]);
-      for (long x = x_begin; x < x_end; ++x) {
-        const Index i = block.index(static_cast<int>(x), y, z);
-        while (c < e && cells[c].cell[0] < x + lo[0]) ++c;
-        if (block.flags()[i] == solid) continue;
-        const int lane = static_cast<int>(x % W);
-        if (packs_.empty() || packs_.back().base != i - lane) {
-          finish_pack();
-          start_pack(i - lane, cells, c, e);
+    full_input_ = solid_input(1.0);
+    for (std::size_t row = 0; row < coverage_.rows(); ++row) {
+      const std::size_t first = coverage_.row_begin(row), last = coverage_.row_begin(row + 1);
+      if (first == last) continue;
+      const int y = static_cast<int>(runs[first].j - lo[1]);
+      const int z = static_cast<int>(runs[first].k - lo[2]);
+      if (y < 0 || y >= n[1] || z < 0 || z >= n[2]) continue;
+      // The lines of the row in increasing x; `low`: no run before it reaches the line.
+      std::size_t low = first;
+      long line = runs[first].begin / W;
+      while (line >= 0) {
+        const long x0 = line * W;
+        while (low < last && runs[low].end <= x0) ++low;
+        std::size_t meeting[Coverage<D>::max_shares];
+        int count = 0;
+        bool shared = false, extends = false;
+        int reach = std::numeric_limits<int>::min();
+        std::size_t s = low;
+        for (; s < last && runs[s].begin < x0 + W; ++s) {
+          if (runs[s].end <= x0) continue;
+          if (count == Coverage<D>::max_shares)
+            throw std::runtime_error("imb::ImmersedBoundary: more than " +
+                                     std::to_string(Coverage<D>::max_shares) +
+                                     " particle runs meet one line of cells");
+          meeting[count++] = s;
+          shared = shared || runs[s].begin < reach;
+          reach = std::max(reach, runs[s].end);
+          extends = extends || runs[s].end > x0 + W;
         }
-        packs_.back().lanes |= 1u << lane;
-        cell_index_.push_back(i);
-        if (c < e && cells[c].cell[0] == x + lo[0]) add_covered_cell(cells[c], lane);
+        add_line(x0, y, z, lo[0], n[0], meeting, count, shared, low, s);
+        line = extends ? line + 1 : (s < last ? runs[s].begin / W : -1);
       }
-      c = e;
     }
     finish_pack();
     // Each particle's segments in increasing order: a fixed summation order for any threads.
@@ -208,32 +235,96 @@ class ImmersedBoundary {
     segment_loads_.assign(load_fields * segment_particle_.size(), 0.0);
   }
 
-  // Opens the pack of block index `base` for the covered cells [c, e) of its line.
-  void start_pack(Index base, const std::vector<CoveredCell>& cells, std::size_t c, std::size_t e) {
-    bool shared = false;
-    for (std::size_t k = c; k < e; ++k) shared = shared || cells[k].count > 1;
-    packs_.push_back({base,
-                      static_cast<Index>(input_.size()),
-                      0u,
-                      shared,
-                      -1,
-                      static_cast<int>(segment_particle_.size()),
-                      false,
-                      {}});
-    input_.resize(input_.size() + (shared ? fields_shared : fields_single) * W, T(0));
-    lane_shares_.clear();
+  // The block's cells of the line at global x0 of row (y, z), which the runs `meeting` meet
+  // (all among the runs [first, last)); `shared`: some cell of the line has several shares.
+  void add_line(long x0, int y, int z, long block_x, int block_nx, const std::size_t* meeting,
+                int count, bool shared, std::size_t first, std::size_t last) {
+    const Block<L, T>& block = std::as_const(solver_).block();
+    const std::uint8_t* flags = block.flags();
+    const auto& runs = coverage_.runs();
+    const double* rim = coverage_.rim_fractions();
+    const long x_begin = std::max<long>(x0 - block_x, 0);
+    const long x_end = std::min<long>(x0 + W - block_x, block_nx);
+    const CoveredRun* only = count == 1 ? &runs[meeting[0]] : nullptr;
+    int m = 0;  // without shared cells: the first meeting run not before the cell
+    for (long x = x_begin; x < x_end; ++x) {
+      const Index i = block.index(static_cast<int>(x), y, z);
+      if (flags[i] == solid) continue;
+      const int lane = static_cast<int>(x % W);
+      if (packs_.empty() || packs_.back().base != i - lane) {
+        finish_pack();
+        start_pack(i - lane, shared, only);
+      }
+      packs_.back().lanes |= 1u << lane;
+      cell_index_.push_back(i);
+      const int gx = static_cast<int>(x + block_x);
+      if (only) {
+        if (gx >= only->begin && gx < only->end) add_run_cell(*only, gx, lane, rim);
+        continue;
+      }
+      if (!shared) {  // runs that do not overlap: at most one covers the cell
+        while (m < count && runs[meeting[m]].end <= gx) ++m;
+        if (m == count || runs[meeting[m]].begin > gx) continue;
+        const CoveredRun& run = runs[meeting[m]];
+        const CellShare share{run.particle, run.fraction(gx, rim), run.arm(gx)};
+        add_covered_cell(share.fraction, &share, 1, lane);
+        continue;
+      }
+      CellShare shares[Coverage<D>::max_shares];
+      double total = 0.0;
+      const int n_shares = coverage_.cell_shares(first, last, gx, shares, total);
+      if (n_shares > 0) add_covered_cell(total, shares, n_shares, lane);
+    }
   }
 
-  // Writes B (eps with LES) and the share moments of a covered cell into its lane of the open pack.
-  void add_covered_cell(const CoveredCell& cc, int lane) {
-    const auto& shares = coverage_.shares();
+  // Opens the pack of block index `base`; `only`: the one run its line meets.
+  void start_pack(Index base, bool shared, const CoveredRun* only) {
+    const bool translating =
+        only && particles_[only->particle].angular_velocity == std::array<double, 3>{0, 0, 0};
+    CoveredPack& pack = packs_.emplace_back();  // in place: a 64-byte copy stalled on its stores
+    pack.base = base;
+    pack.input = static_cast<Index>(input_.size());
+    pack.lanes = 0u;
+    pack.shared = shared;
+    pack.owner = -1;
+    pack.segment = static_cast<int>(segment_particle_.size());
+    pack.translating = translating;
+    pack.arm0 = {0, 0, 0};
+    // u_s = v + omega x arm is v exactly where omega = 0: a translating owner needs B alone.
+    const int fields = shared ? fields_shared : (translating ? 1 : fields_single);
+    input_.resize(input_.size() + fields * W, T(0));
+    lane_shares_.clear();
+    pack_run_ = only;
+    run_lanes_ = 0;
+  }
+
+  // A cell of the open pack's one run: its B (eps with LES) and, for a spinning particle, u_s.
+  void add_run_cell(const CoveredRun& run, int gx, int lane, const double* rim) {
+    ++covered_cells_;
+    CoveredPack& pack = packs_.back();
+    T* in = input_.data() + pack.input + lane;
+    const double eps = run.fraction(gx, rim);
+    in[0] = T(eps == 1.0 ? full_input_ : solid_input(eps));
+    const std::array<double, 3> arm = run.arm(gx);
+    if (run_lanes_++ == 0) {  // the lever arm of lane 0, as the shares' path computes it
+      run_arm0_ = arm;
+      run_arm0_[0] -= lane;
+    }
+    if (pack.translating) return;
+    const std::array<double, 3> us = surface_velocity(particles_[run.particle], arm);
+    for (int d = 0; d < D; ++d) in[(1 + d) * W] = T(us[d]);
+  }
+
+  // Writes B (eps with LES) and the share moments of a covered cell of total fraction
+  // `fraction` into its lane of the open pack.
+  void add_covered_cell(double fraction, const CellShare* shares, int count, int lane) {
     ++covered_cells_;
     CoveredPack& pack = packs_.back();
     T* in = input_.data() + pack.input + lane;
     double m1[3] = {0, 0, 0}, m2[6] = {0, 0, 0, 0, 0, 0};
-    for (int s = cc.first; s < cc.first + cc.count; ++s) {
+    for (int s = 0; s < count; ++s) {
       const CellShare& share = shares[s];
-      const double w = share.fraction / cc.fraction;
+      const double w = share.fraction / fraction;
       const std::array<double, 3> us = surface_velocity(particles_[share.particle], share.arm);
       const double uu[6] = {us[0] * us[0], us[1] * us[1], us[2] * us[2],
                             us[0] * us[1], us[0] * us[2], us[1] * us[2]};
@@ -241,7 +332,7 @@ class ImmersedBoundary {
       for (int k = 0; k < 6; ++k) m2[k] += w * uu[k];
       lane_shares_.push_back({lane, share.particle, {lane, 0, w, us, share.arm}});
     }
-    in[0] = T(solid_input(cc.fraction));
+    in[0] = T(solid_input(fraction));
     for (int d = 0; d < D; ++d) in[(1 + d) * W] = T(m1[d]);
     if (!pack.shared) return;
     const double mm[6] = {m1[0] * m1[0], m1[1] * m1[1], m1[2] * m1[2],
@@ -252,11 +343,24 @@ class ImmersedBoundary {
     }
   }
 
-  // Classifies the open pack by its shares: one owner (a single load segment summed in SIMD),
-  // or a segment per particle in order of appearance with its shares listed.
+  // Classifies the open pack: one owner (a single load segment summed in SIMD), or a segment
+  // per particle in order of appearance with its shares listed.
   void finish_pack() {
     if (packs_.empty()) return;
     CoveredPack& pack = packs_.back();
+    if (pack_run_) {
+      if (run_lanes_ > 0) {  // the run's particle owns the pack
+        pack.owner = pack_run_->particle;
+        pack.arm0 = run_arm0_;
+        segment_particle_.push_back(pack.owner);
+      } else if (pack.translating) {  // no covered lane: a pack of fluid cells, m1 = 0
+        pack.translating = false;
+        input_.resize(pack.input + fields_single * W, T(0));
+      }
+      pack_share_end_.push_back(pack_shares_.size());
+      pack_run_ = nullptr;
+      return;
+    }
     if (!pack.shared && !lane_shares_.empty()) {
       const LaneShare& first = lane_shares_.front();
       std::array<double, 3> arm0 = first.share.arm;
@@ -292,6 +396,53 @@ class ImmersedBoundary {
       pack_shares_.back().segment = segment;
     }
     pack_share_end_.push_back(pack_shares_.size());
+  }
+
+  // For each particle, the index in the last mapping's list of the same id if it moved by at
+  // most the tolerance (kept_), else -1; records the centre and radius each is mapped with.
+  void find_kept() {
+    const std::size_t n = particles_.size();
+    kept_.assign(n, -1);
+    std::vector<MappedAt>& mapped = next_mapped_at_;
+    mapped.resize(n);
+    for (std::size_t p = 0; p < n; ++p)
+      mapped[p] = {particles_[p].id, particles_[p].centre, particles_[p].radius};
+    if (remap_tolerance_ >= 0.0 && !mapped_at_.empty()) {
+      const double tolerance = remap_tolerance_;
+      bool by_index = true;  // the usual case: the same particles in the same order
+      for (std::size_t p = 0; p < n && by_index; ++p)
+        by_index = p < mapped_at_.size() && mapped_at_[p].id == particles_[p].id;
+      if (!by_index) {
+        previous_ids_.resize(mapped_at_.size());
+        for (std::size_t q = 0; q < mapped_at_.size(); ++q)
+          previous_ids_[q] = {mapped_at_[q].id, static_cast<int>(q)};
+        std::sort(previous_ids_.begin(), previous_ids_.end());
+      }
+      for (std::size_t p = 0; p < n; ++p) {
+        int q = static_cast<int>(p);
+        if (!by_index) {
+          const std::pair<long, int> key{particles_[p].id, -1};
+          const auto it = std::upper_bound(previous_ids_.begin(), previous_ids_.end(), key);
+          // an id listed twice is ambiguous: mapped anew
+          const bool unique = it != previous_ids_.end() && it->first == key.first &&
+                              (it + 1 == previous_ids_.end() || (it + 1)->first != key.first);
+          q = unique ? it->second : -1;
+        }
+        if (q < 0) continue;
+        const MappedAt& before = mapped_at_[q];
+        double moved2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          const double dx = particles_[p].centre[d] - before.centre[d];
+          moved2 += dx * dx;
+        }
+        if (moved2 <= tolerance * tolerance &&
+            std::fabs(particles_[p].radius - before.radius) <= tolerance) {
+          kept_[p] = q;
+          mapped[p] = before;
+        }
+      }
+    }
+    mapped_at_.swap(mapped);
   }
 
   // One step of the IMB over the packs: pull from src, collide, write the lanes it owns to dst
@@ -533,12 +684,27 @@ class ImmersedBoundary {
   void (ImmersedBoundary::*sweep_)() = nullptr;
   std::vector<Particle> particles_;
   Coverage<L::D> coverage_;
+  // What each particle of the last mapping was mapped with, and the remap rule
+  // (set_remap_tolerance).
+  struct MappedAt {
+    long id;
+    std::array<double, 3> centre;
+    double radius;
+  };
+  double remap_tolerance_ = 0.0;
+  std::vector<MappedAt> mapped_at_, next_mapped_at_;
+  std::vector<int> kept_;
+  std::vector<std::pair<long, int>> previous_ids_;
   std::vector<Index> cell_index_;      // block indices this sweep updates, increasing
   std::vector<Index> previous_index_;  // those of the previous mapping
   std::size_t covered_cells_ = 0;
   std::vector<CoveredPack> packs_;
   std::vector<T> input_;  // per pack: fields_single or fields_shared lines of W values
   std::vector<LaneShare> lane_shares_;       // of the pack being mapped
+  const CoveredRun* pack_run_ = nullptr;     // the one run the open pack's line meets, if so
+  int run_lanes_ = 0;                        // the open pack's lanes that run covers
+  std::array<double, 3> run_arm0_{};         // and their lever arm at lane 0
+  double full_input_ = 0;                    // solid_input(1)
   std::vector<PackShare> pack_shares_;       // of the packs without owner, in pack order
   std::vector<std::size_t> pack_share_end_;  // shares of pack k end at pack_share_end_[k]
   std::vector<int> segment_particle_;        // particle of each load segment

@@ -19,42 +19,48 @@ inline double half_chord(double x, double r) {
   return std::sqrt(std::max(r * r - x * x, 0.0));
 }
 
-// G(x) = int_0^x sqrt(r^2 - t^2) dt = (x h + r^2 atan2(x, h)) / 2 with h = sqrt(r^2 - x^2).
-// Written with atan2 rather than asin(x / r) it is insensitive to first order to an error in h,
-// which near |x| = r is the square root of the round-off in r^2 - x^2.
-inline double half_chord_integral(double x, double r) {
-  x = std::clamp(x, -r, r);
-  const double h = half_chord(x, r);
-  return 0.5 * (x * h + r * r * std::atan2(x, h));
-}
-
-// Area of the disc |p| < r above the line y = b.
-inline double disc_above(double b, double r) {
-  return 0.5 * pi * r * r - 2.0 * half_chord_integral(b, r);
-}
-
 }  // namespace detail
 
-// Area of the disc |p| < r in the quadrant {x >= a, y >= b}, exact up to round-off.
-// Vertex A = (a, b) inside the disc: the region is bounded by the segment from A to
-// P2 = (sqrt(r^2 - b^2), b), the arc from P2 counter-clockwise to P1 = (a, sqrt(r^2 - a^2)) and
-// the segment back to A; as triangles and a sector about the centre,
-//   area = (cross(A, P2) + r^2 angle(P2, P1) + cross(P1, A)) / 2,
-// one atan2, and insensitive to first order to round-off in the chords (moving P2 along its
-// line changes the triangle and the sector by opposite amounts). Vertex outside: the quadrant
-// holds a whole cap, the whole disc less two caps, or nothing.
-inline double disc_quadrant_area(double a, double b, double r) {
-  using detail::disc_above;
-  if (a * a + b * b < r * r) {
-    const double xb = detail::half_chord(b, r), ya = detail::half_chord(a, r);
-    double angle = std::atan2(xb * ya - b * a, xb * a + b * ya);
-    if (angle < 0.0) angle += 2.0 * detail::pi;
-    return 0.5 * (2.0 * a * b - b * xb - a * ya + r * r * angle);
-  }
+// A grid line x = a or y = b (relative to the disc centre) and what every quadrant area with a
+// corner on it needs: the half chord h = sqrt(r^2 - offset^2) and the polar angle of the point
+// where the line meets the circle, (a, h) for x = a: atan2(h, a) in [0, pi]; (h, b) for y = b:
+// atan2(b, h) in [-pi/2, pi/2]. A disc's cells share their lines, so the one atan2 of each line
+// serves every corner on it.
+struct DiscLine {
+  double offset, half_chord, angle;
+};
+inline DiscLine disc_vertical_line(double a, double r) {
+  const double h = detail::half_chord(a, r);
+  return {a, h, std::atan2(h, a)};
+}
+inline DiscLine disc_horizontal_line(double b, double r) {
+  const double h = detail::half_chord(b, r);
+  return {b, h, std::atan2(b, h)};
+}
+
+// Area of the disc |p| < r in the quadrant {x >= a, y >= b}, exact up to round-off, from the
+// lines x = a and y = b. Corner A = (a, b) inside the disc: the region is bounded by the
+// segment from A to P2 = (h_b, b), the arc from P2 counter-clockwise to P1 = (a, h_a) and the
+// segment back to A; as triangles and a sector about the centre,
+//   area = (cross(A, P2) + r^2 (angle(P1) - angle(P2)) + cross(P1, A)) / 2,
+// insensitive to first order to round-off in the chords (moving P2 along its line changes the
+// triangle and the sector by opposite amounts). Corner outside: the quadrant holds the cap
+// x >= a (area r^2 angle(P1) - a h_a), the cap y >= b (pi r^2 / 2 - b h_b - r^2 angle(P2)),
+// the whole disc less the two caps beyond, or nothing.
+inline double disc_quadrant_area(const DiscLine& x_line, const DiscLine& y_line, double r) {
+  const double a = x_line.offset, b = y_line.offset, r2 = r * r;
+  if (a * a + b * b < r2)
+    return 0.5 * (2.0 * a * b - b * y_line.half_chord - a * x_line.half_chord +
+                  r2 * (x_line.angle - y_line.angle));
   if (a >= 0.0 && b >= 0.0) return 0.0;
-  if (a >= 0.0) return disc_above(a, r);  // b <= -sqrt(r^2 - a^2): the cap x >= a lies above
-  if (b >= 0.0) return disc_above(b, r);
-  return detail::pi * r * r - disc_above(-a, r) - disc_above(-b, r);
+  const double right = r2 * x_line.angle - a * x_line.half_chord;
+  const double above = 0.5 * detail::pi * r2 - b * y_line.half_chord - r2 * y_line.angle;
+  if (a >= 0.0) return right;  // b <= -h_a: the cap x >= a lies above y = b
+  if (b >= 0.0) return above;
+  return right + above - detail::pi * r2;
+}
+inline double disc_quadrant_area(double a, double b, double r) {
+  return disc_quadrant_area(disc_vertical_line(a, r), disc_horizontal_line(b, r), r);
 }
 
 // Area inside [x0, x1] x [y0, y1] from the quadrant areas of its corners (inclusion-exclusion):
@@ -66,8 +72,10 @@ inline double rectangle_from_quadrants(double q00, double q10, double q01, doubl
 // Exact area of the disc of radius r centred at the origin inside [x0, x1] x [y0, y1].
 inline double disc_rectangle_area(double x0, double x1, double y0, double y1, double r) {
   if (r <= 0.0 || x0 >= r || y0 >= r || x1 <= -r || y1 <= -r) return 0.0;
-  return rectangle_from_quadrants(disc_quadrant_area(x0, y0, r), disc_quadrant_area(x1, y0, r),
-                                  disc_quadrant_area(x0, y1, r), disc_quadrant_area(x1, y1, r));
+  const DiscLine v0 = disc_vertical_line(x0, r), v1 = disc_vertical_line(x1, r);
+  const DiscLine h0 = disc_horizontal_line(y0, r), h1 = disc_horizontal_line(y1, r);
+  return rectangle_from_quadrants(disc_quadrant_area(v0, h0, r), disc_quadrant_area(v1, h0, r),
+                                  disc_quadrant_area(v0, h1, r), disc_quadrant_area(v1, h1, r));
 }
 
 // How the unit cell [lo[0], lo[0]+1] x [lo[1], lo[1]+1] meets the disc of radius r centred at
