@@ -330,7 +330,14 @@ class ImmersedBoundary {
                             us[0] * us[1], us[0] * us[2], us[1] * us[2]};
       for (int d = 0; d < 3; ++d) m1[d] += w * us[d];
       for (int k = 0; k < 6; ++k) m2[k] += w * uu[k];
-      lane_shares_.push_back({lane, share.particle, {lane, 0, w, us, share.arm}});
+      LaneShare& ls = lane_shares_.emplace_back();  // in place: a copy stalled on its stores
+      ls.lane = lane;
+      ls.particle = share.particle;
+      ls.share.lane = lane;
+      ls.share.segment = 0;
+      ls.share.weight = w;
+      ls.share.velocity = us;
+      ls.share.arm = share.arm;
     }
     in[0] = T(solid_input(fraction));
     for (int d = 0; d < D; ++d) in[(1 + d) * W] = T(m1[d]);
