@@ -149,6 +149,8 @@ void FixLbImb::parse(int narg, char** arg) {
       s_.sources.push_back(src);
     } else if (!std::strcmp(key, "radius_scale")) {
       s_.radius_scale = args.in_range("radius_scale", 0.1, 1.0);
+    } else if (!std::strcmp(key, "remap_tolerance")) {
+      s_.remap_tolerance = args.at_least("remap_tolerance", 0);
     } else if (!std::strcmp(key, "init")) {
       if (args.choice("init", "velocity|pressure") == 0) {
         for (double& v : s_.init_velocity) v = args.number("init velocity component");
@@ -170,8 +172,8 @@ void FixLbImb::parse(int narg, char** arg) {
     } else {
       args.fail(
           "unknown keyword '%s' (allowed: dx, nu, rho, tau, dt_lb, collision, les, "
-          "weighting, substeps, bc, force, buoyancy, source, radius_scale, init, vtk, "
-          "checkpoint, restart, thickness, guard)",
+          "weighting, substeps, bc, force, buoyancy, source, radius_scale, remap_tolerance, init, "
+          "vtk, checkpoint, restart, thickness, guard)",
           key);
     }
   }
@@ -317,6 +319,7 @@ void FixLbImb::create_fluid() {
   setup.faces = faces;
   setup.weighting =
       s_.weighting_b2 ? lbm::imb::Weighting::noble_torczynski : lbm::imb::Weighting::fraction;
+  setup.remap_tolerance = s_.remap_tolerance;  // in cells, as given
   setup.initial_density = units_->to_lattice_density(s_.init_pressure);
   for (int a = 0; a < 3; ++a)
     setup.initial_velocity[a] = units_->to_lattice_velocity(s_.init_velocity[a]);

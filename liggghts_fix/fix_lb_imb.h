@@ -79,6 +79,7 @@ class FixLbImb : public Fix {
     bool buoyancy = true;
     std::vector<Source> sources;
     double radius_scale = 1;
+    double remap_tolerance = 0;  // cells a grain may move before it is mapped again
     double init_velocity[3] = {0, 0, 0};
     double init_pressure = 0;
     int vtk_every = 0;
