@@ -66,7 +66,8 @@ set(bad_arguments
   "count_not_whole@dx 1.0e-4 ${fluid} vtk 2.5 post@vtk N = 2.5 is not a whole number"
   "lattice_too_large@dx 1.0e-12 ${fluid}@cells of dx = 1e-12, more than 1073741824"
   "tau_too_large@dx 1.0e-4 nu 1.0e30 rho 1000 dt_lb 1.0e-3@exceeds 1000: the collision"
-  "face_unknown@dx 1.0e-4 ${fluid} bc xmid wall@bc face = xmid is not one of xlo, xhi")
+  "face_unknown@dx 1.0e-4 ${fluid} bc xmid wall@bc face = xmid is not one of xlo, xhi"
+  "remap_negative@dx 1.0e-4 ${fluid} remap_tolerance -1@remap_tolerance = -1 must be >= 0")
 foreach(entry ${bad_arguments})
   string(REPLACE "@" ";" parts "${entry}")
   list(GET parts 0 case)
