@@ -6,6 +6,7 @@
 #include "compute_bpm_bond.h"
 #include "fix_bpm_bond.h"
 #include "fix_lb_imb.h"
+#include "fix_stress_boundary.h"
 #include "pair_bpm_contact.h"
 
 #define BPLBM_STYLES                                                                       \
@@ -15,6 +16,8 @@
             "per-atom contact/bond store of bpm/contact; bonds at setup; broken-bond VTK") \
   BPLBM_FIX("lb/imb", LAMMPS_NS::FixLbImb,                                                 \
             "lattice Boltzmann fluid coupled to the grains (immersed moving boundary)")    \
+  BPLBM_FIX("stress/boundary", LAMMPS_NS::FixStressBoundary,                               \
+            "far-field 2D stress held by tractions on a sample's outermost grains")        \
   BPLBM_COMPUTE("bpm/bond", LAMMPS_NS::ComputeBpmBond,                                     \
                 "bpm/bond counts: intact, broken tension/shear, dropped; bonds per atom")
 

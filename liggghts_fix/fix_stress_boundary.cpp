@@ -1,0 +1,228 @@
+#include "fix_stress_boundary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace stress = bplbm::stress;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMinBoundaryGrains = 3;
+}  // namespace
+
+FixStressBoundary::FixStressBoundary(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  if (domain->dimension != 2)
+    error->all(FLERR, "Fix stress/boundary works in 2D only (dimension 2); this run is 3D");
+  if (!atom->radius_flag) error->all(FLERR, "Fix stress/boundary requires atom_style granular");
+  if (atom->map_style == 0)
+    error->all(FLERR,
+               "Fix stress/boundary requires 'atom_modify map array' (boundary grains by ID)");
+
+  auto need = [&](int iarg, int count, const char* what) {
+    if (iarg + count >= narg) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg, "Illegal fix stress/boundary command: %s", what);
+      error->all(FLERR, msg);
+    }
+  };
+  bool stress_given = false;
+  for (int iarg = 3; iarg < narg;) {
+    const char* key = arg[iarg];
+    if (!std::strcmp(key, "stress")) {
+      need(iarg, 3, "stress needs SXX SYY SXY");
+      sigma_ = {force->numeric(FLERR, arg[iarg + 1]), force->numeric(FLERR, arg[iarg + 2]),
+                force->numeric(FLERR, arg[iarg + 3])};
+      stress_given = true;
+      iarg += 4;
+    } else if (!std::strcmp(key, "principal")) {
+      need(iarg, 3, "principal needs S1 S2 ANGLE (degrees)");
+      sigma_ = stress::from_principal(force->numeric(FLERR, arg[iarg + 1]),
+                                      force->numeric(FLERR, arg[iarg + 2]),
+                                      force->numeric(FLERR, arg[iarg + 3]) * kPi / 180.0);
+      stress_given = true;
+      iarg += 4;
+    } else if (!std::strcmp(key, "centre") || !std::strcmp(key, "center")) {
+      need(iarg, 2, "centre needs X Y");
+      centre_[0] = force->numeric(FLERR, arg[iarg + 1]);
+      centre_[1] = force->numeric(FLERR, arg[iarg + 2]);
+      centre_given_ = true;
+      iarg += 3;
+    } else if (!std::strcmp(key, "sectors")) {
+      need(iarg, 1, "sectors needs N");
+      sectors_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (sectors_ < kMinBoundaryGrains)
+        error->all(FLERR, "Illegal fix stress/boundary command: sectors N needs N >= 3");
+      iarg += 2;
+    } else if (!std::strcmp(key, "every")) {
+      need(iarg, 1, "every needs N");
+      every_ = force->inumeric(FLERR, arg[iarg + 1]);
+      if (every_ < 1)
+        error->all(FLERR, "Illegal fix stress/boundary command: every N needs N >= 1");
+      iarg += 2;
+    } else if (!std::strcmp(key, "ramp")) {
+      need(iarg, 1, "ramp needs T");
+      ramp_ = force->numeric(FLERR, arg[iarg + 1]);
+      if (ramp_ < 0.0)
+        error->all(FLERR, "Illegal fix stress/boundary command: ramp T needs T >= 0");
+      iarg += 2;
+    } else if (!std::strcmp(key, "thickness")) {
+      need(iarg, 1, "thickness needs t");
+      thickness_ = force->numeric(FLERR, arg[iarg + 1]);
+      if (thickness_ <= 0.0)
+        error->all(FLERR, "Illegal fix stress/boundary command: thickness t needs t > 0");
+      iarg += 2;
+    } else {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "Illegal fix stress/boundary command: unknown keyword '%s' (allowed: stress, "
+                    "principal, centre, sectors, every, ramp, thickness)",
+                    key);
+      error->all(FLERR, msg);
+    }
+  }
+  if (!stress_given)
+    error->all(FLERR,
+               "Illegal fix stress/boundary command: give the stress (stress SXX SYY SXY or "
+               "principal S1 S2 ANGLE)");
+
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+  start_step_ = update->ntimestep;
+}
+
+int FixStressBoundary::setmask() {
+  return POST_FORCE;
+}
+
+void FixStressBoundary::init() {
+  const bigint count = group->count(igroup);
+  if (count < kMinBoundaryGrains) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "Fix stress/boundary: group %s has %ld grains; the boundary needs at least %d",
+                  group->names[igroup], long(count), kMinBoundaryGrains);
+    error->all(FLERR, msg);
+  }
+  // About 2 sqrt(N) sectors: a boundary grain every 1.5-2 grain widths along the perimeter of a
+  // dense disc of N grains (about 3.5 sqrt(N) grains on it), so each sector's outermost grain is
+  // on the boundary.
+  if (sectors_ == 0) sectors_ = std::max(8, int(std::lround(2.0 * std::sqrt(double(count)))));
+}
+
+void FixStressBoundary::setup(int vflag) {
+  find_boundary_grains();
+  post_force(vflag);
+}
+
+// The outermost grain of each sector (largest |x - c| + r; ties to the lower ID) on all ranks.
+void FixStressBoundary::find_boundary_grains() {
+  double** x = atom->x;
+  double* radius = atom->radius;
+  int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  if (!centre_given_) {
+    double local[3] = {0.0, 0.0, 0.0}, sum[3];
+    for (int i = 0; i < nlocal; ++i)
+      if (mask[i] & groupbit) {
+        local[0] += x[i][0];
+        local[1] += x[i][1];
+        local[2] += 1.0;
+      }
+    MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, world);
+    if (sum[2] > 0) {
+      centre_[0] = sum[0] / sum[2];
+      centre_[1] = sum[1] / sum[2];
+    }
+  }
+  struct Candidate {
+    double extent;
+    int tag;
+  };
+  std::vector<Candidate> local(sectors_, Candidate{-1.0, 0}), best(sectors_);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dx = x[i][0] - centre_[0], dy = x[i][1] - centre_[1];
+    const double extent = std::sqrt(dx * dx + dy * dy) + radius[i];
+    Candidate& c = local[stress::sector_of(dx, dy, sectors_)];
+    if (extent > c.extent) c = {extent, atom->tag[i]};
+  }
+  MPI_Allreduce(local.data(), best.data(), sectors_, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  boundary_tags_.clear();
+  for (const Candidate& c : best)
+    if (c.extent >= 0.0) boundary_tags_.push_back(c.tag);
+  if (int(boundary_tags_.size()) < kMinBoundaryGrains) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "Fix stress/boundary: group %s has %d boundary grains (non-empty sectors of %d "
+                  "about (%g, %g)); needs at least %d: check the group and the centre",
+                  group->names[igroup], int(boundary_tags_.size()), sectors_, centre_[0],
+                  centre_[1], kMinBoundaryGrains);
+    error->all(FLERR, msg);
+  }
+}
+
+// Positions of the boundary grains on every rank (each is owned by one rank).
+void FixStressBoundary::gather_boundary_positions() {
+  const int n = int(boundary_tags_.size());
+  std::vector<double> local(2 * n, 0.0), sum(2 * n);
+  for (int k = 0; k < n; ++k) {
+    const int i = atom->map(boundary_tags_[k]);
+    if (i >= 0 && i < atom->nlocal) {
+      local[2 * k] = atom->x[i][0];
+      local[2 * k + 1] = atom->x[i][1];
+    }
+  }
+  MPI_Allreduce(local.data(), sum.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  bx_.resize(n);
+  by_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    bx_[k] = sum[2 * k];
+    by_[k] = sum[2 * k + 1];
+  }
+}
+
+void FixStressBoundary::post_force(int) {
+  if ((update->ntimestep - start_step_) % every_ == 0) find_boundary_grains();
+  gather_boundary_positions();
+  area_ = stress::polygon_area(bx_, by_);
+  factor_ = stress::ramp_factor(double(update->ntimestep - start_step_) * update->dt, ramp_);
+  const stress::Stress2 now{factor_ * sigma_.xx, factor_ * sigma_.yy, factor_ * sigma_.xy};
+  stress::boundary_forces(now, bx_, by_, thickness_, fx_, fy_);
+  double** f = atom->f;
+  for (std::size_t k = 0; k < boundary_tags_.size(); ++k) {
+    const int i = atom->map(boundary_tags_[k]);
+    if (i < 0 || i >= atom->nlocal) continue;
+    f[i][0] += fx_[k];
+    f[i][1] += fy_[k];
+  }
+}
+
+double FixStressBoundary::compute_vector(int n) {
+  switch (n) {
+    case 0:
+      return double(boundary_tags_.size());
+    case 1:
+      return area_;
+    case 2:
+      return factor_ * sigma_.xx;
+    case 3:
+      return factor_ * sigma_.yy;
+    case 4:
+      return factor_ * sigma_.xy;
+    default:
+      return std::sqrt(std::max(area_, 0.0) / kPi);
+  }
+}
