@@ -1,0 +1,195 @@
+// The quick case of examples/hydraulic_fracture: in.prepare (about 600 grains) once, then
+// in.hydrofrac under anisotropic in-situ stress (both ways) and with a closed outer boundary.
+// Checks breakdown (the borehole pressure rises, peaks and drops; below half the peak fewer than
+// 1% of the bonds break; the LB density deviation stays below 5%), the crack orientation along
+// the larger compression, and the fluid mass balance. The crack orientation is the major axis of
+// the second-moment tensor of the broken-bond contact points about the borehole centre (read from
+// post/cracks.vtp of fix bpm/bond).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bplbm_run.hpp"
+#include "validation_result.hpp"
+
+namespace {
+
+using bplbm_test::numbers_after;
+using bplbm_test::read_table;
+using bplbm_test::read_text;
+using bplbm_test::run_bplbm;
+using bplbm_test::tail;
+
+constexpr double kPi = 3.14159265358979323846;
+const std::string kExample = HYDROFRAC_EXAMPLE;
+// Settings of the quick case (the defaults of in.hydrofrac, shorter, no VTK of fluid and grains).
+const bplbm_test::Vars kQuick = {{"nu", "1.0e-3"},
+                                 {"q", "1.0e-3"},
+                                 {"t_inject", "0.04"},
+                                 {"out_every", "100000"},
+                                 {"t_confine", "0.04"}};
+
+// Columns of breaks.txt.
+enum Column { kTime, kPressure, kInjected, kIntact, kTensile, kShear, kFluidMass, kDeviation };
+
+struct Orientation {
+  int cracks = 0;
+  double angle_deg = 0.0;   // of the major axis, in (-90, 90]
+  double anisotropy = 0.0;  // major / minor eigenvalue
+};
+
+// Second-moment tensor of the crack points (x, y) of a fix bpm/bond VTK file about (0, 0).
+Orientation crack_orientation(const std::string& vtp) {
+  Orientation o;
+  const std::string text = read_text(vtp);
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex("<Points>\\s*<DataArray[^>]*>([^<]*)</DataArray>")))
+    return o;
+  std::istringstream in(m[1].str());
+  double x, y, z, sxx = 0, syy = 0, sxy = 0;
+  while (in >> x >> y >> z) {
+    sxx += x * x;
+    syy += y * y;
+    sxy += x * y;
+    ++o.cracks;
+  }
+  if (o.cracks == 0) return o;
+  o.angle_deg = 0.5 * std::atan2(2 * sxy, sxx - syy) * 180.0 / kPi;
+  const double mean = 0.5 * (sxx + syy), half = std::hypot(0.5 * (sxx - syy), sxy);
+  o.anisotropy = (mean + half) / (mean - half);
+  return o;
+}
+
+// Smallest angle between two axes (degrees, in [0, 90]).
+double axis_difference(double a_deg, double b_deg) {
+  const double d = std::fmod(std::fabs(a_deg - b_deg), 180.0);
+  return std::min(d, 180.0 - d);
+}
+
+class Hydrofrac : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    setenv("OMP_NUM_THREADS", "1", 1);  // one lattice thread per run: the CI has 2 cores
+    const bplbm::Stopwatch clock;
+    prepared_ = run_bplbm("prepare", kExample + "/in.prepare", {{"n_grains", "600"}});
+    prepare_s_ = clock.seconds();
+    sample_ = prepared_.dir + "/sample.restart";
+  }
+
+  // in.hydrofrac of the quick case with `extra` settings, in its own directory.
+  static bplbm_test::Run fracture(const std::string& name, bplbm_test::Vars extra) {
+    bplbm_test::Vars vars = kQuick;
+    vars.push_back({"sample", sample_});
+    vars.insert(vars.end(), extra.begin(), extra.end());
+    return run_bplbm(name, kExample + "/in.hydrofrac", vars);
+  }
+
+  static bplbm_test::Run prepared_;
+  static std::string sample_;
+  static double prepare_s_;
+};
+
+bplbm_test::Run Hydrofrac::prepared_;
+std::string Hydrofrac::sample_;
+double Hydrofrac::prepare_s_ = 0.0;
+
+TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  // sample_packing area_fraction A contact_number Z grains N bonds B locked_in_ratio L
+  const std::vector<double> v = numbers_after(prepared_.text, "sample_packing");
+  ASSERT_EQ(v.size(), 5u) << tail(prepared_.text);
+  // Dense random 2D packings of polydisperse discs: area fraction 0.80-0.84 (jammed), mean
+  // contact number 3-4 (isostatic 3 with friction, 4 without); locked-in stress < 5%.
+  EXPECT_TRUE(
+      bplbm::report_absolute("sample_packing", "area_fraction", v[0], 0.82, 0.02, prepare_s_));
+  EXPECT_TRUE(
+      bplbm::report_absolute("sample_packing", "contact_number", v[1], 3.5, 0.5, prepare_s_));
+  EXPECT_TRUE(
+      bplbm::report_absolute("sample_packing", "locked_in_ratio", v[4], 0.0, 0.05, prepare_s_));
+}
+
+// sigma_xx = 2 sigma_yy (compression): breakdown, and the crack runs along x.
+TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto run = fracture("aniso_x", {{"sigma_xx", "-200"}, {"sigma_yy", "-100"}});
+  ASSERT_EQ(run.status, 0) << tail(run.text);
+  const auto rows = read_table(run.dir + "/breaks.txt");
+  ASSERT_GT(rows.size(), 10u);
+  std::size_t peak = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (rows[k][kPressure] > rows[peak][kPressure]) peak = k;
+  const double p_peak = rows[peak][kPressure];
+  const double bonds0 = rows[0][kIntact] + rows[0][kTensile] + rows[0][kShear];
+  double broken_below_half = 0, p_after_min = p_peak, deviation_max = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (k < peak && rows[k][kPressure] < 0.5 * p_peak)
+      broken_below_half = rows[k][kTensile] + rows[k][kShear];
+    if (k > peak) p_after_min = std::min(p_after_min, rows[k][kPressure]);
+    deviation_max = std::max(deviation_max, std::fabs(rows[k][kDeviation]));
+  }
+  const double broken_at_peak = rows[peak][kTensile] + rows[peak][kShear];
+  const double broken_end = rows.back()[kTensile] + rows.back()[kShear];
+  const double w = clock.seconds();
+  bplbm::JsonLine info;
+  info.add("t_peak", rows[peak][kTime])
+      .add("broken_at_peak", broken_at_peak)
+      .add("broken_end", broken_end)
+      .add("bonds", bonds0);
+  // peak strictly inside the run, and the pressure falls by at least 10% after it
+  EXPECT_GT(peak, 0u);
+  EXPECT_LT(peak + 1, rows.size());
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_breakdown", "pressure_drop_after_peak",
+                                     p_after_min / p_peak, 0.0, 0.9, w, info));
+  EXPECT_GT(broken_end, broken_at_peak);
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_breakdown", "broken_fraction_below_half_peak",
+                                     broken_below_half / bonds0, 0.0, 0.01, w, info));
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_breakdown", "density_deviation_max", deviation_max,
+                                     0.0, 0.05, w, bplbm::JsonLine().add("p_peak", p_peak)));
+  const Orientation o = crack_orientation(run.dir + "/post/cracks.vtp");
+  ASSERT_GT(o.cracks, 5);
+  EXPECT_TRUE(bplbm::report_absolute(
+      "hydrofrac_orientation_x", "crack_angle_deg", o.angle_deg, 0.0, 20.0, w,
+      bplbm::JsonLine().add("cracks", o.cracks).add("anisotropy", o.anisotropy)));
+  EXPECT_LE(axis_difference(o.angle_deg, 0.0), 20.0);
+}
+
+// The stresses swapped: the crack runs along y.
+TEST_F(Hydrofrac, OrientationAlongYWithStressesSwapped) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto run = fracture("aniso_y", {{"sigma_xx", "-100"}, {"sigma_yy", "-200"}});
+  ASSERT_EQ(run.status, 0) << tail(run.text);
+  const Orientation o = crack_orientation(run.dir + "/post/cracks.vtp");
+  ASSERT_GT(o.cracks, 5);
+  const double off = axis_difference(o.angle_deg, 90.0);
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_orientation_y", "crack_angle_from_y_deg", off, 0.0,
+                                     20.0, clock.seconds(),
+                                     bplbm::JsonLine()
+                                         .add("angle_deg", o.angle_deg)
+                                         .add("cracks", o.cracks)
+                                         .add("anisotropy", o.anisotropy)));
+}
+
+// Closed outer boundary: the fluid mass grows by rho times the injected volume.
+TEST_F(Hydrofrac, FluidMassBalanceWithClosedBoundary) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto run = fracture("closed", {{"drained", "0"}, {"t_inject", "0.02"}});
+  ASSERT_EQ(run.status, 0) << tail(run.text);
+  const auto rows = read_table(run.dir + "/breaks.txt");
+  ASSERT_GT(rows.size(), 2u);
+  const double rho_f = 1000.0;  // in.hydrofrac's default
+  const double injected = rho_f * (rows.back()[kInjected] - rows.front()[kInjected]);
+  const double gained = rows.back()[kFluidMass] - rows.front()[kFluidMass];
+  ASSERT_GT(injected, 0.0);
+  EXPECT_TRUE(bplbm::report_relative("hydrofrac_mass_balance", "fluid_mass_gained", gained,
+                                     injected, 0.01, clock.seconds()));
+}
+
+}  // namespace
