@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libvtk9-dev
   libgtest-dev libbenchmark-dev
   cmake g++ make
+  python3-matplotlib
 )
 
 missing=()
