@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""Plots of an in.hydrofrac run, made in its directory (Debian: python3-matplotlib).
+
+  pressure.png   borehole pressure and injected volume vs injection time
+  bonds.png      bonds broken in tension and in shear vs injection time
+  crack_map.png  the grains of the last dump with the broken bonds coloured by break time
+
+Also writes post/grains.pvd, a ParaView time series of the grain dumps (post/grains_*.vtp), so
+that grains, fluid (post/fluid.pvd) and cracks (post/cracks.vtp) open together.
+Run: /usr/bin/python3 plot_hydrofrac.py [run directory] [DEM time step, default 2e-5]
+"""
+import glob
+import os
+import re
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle
+except ImportError:
+    sys.exit("plot_hydrofrac.py: needs matplotlib for /usr/bin/python3: "
+             "apt-get install python3-matplotlib (scripts/install_deps.sh)")
+
+
+def vtk_arrays(path):
+    """The ASCII DataArrays of a VTK XML file by name (the numbers before any child element)."""
+    text = open(path).read()
+    arrays = {}
+    for attrs, body in re.findall(r"<DataArray([^>]*)>([^<]*)", text):
+        name = re.search(r'Name="([^"]*)"', attrs)
+        key = name.group(1) if name else "Points"  # fix bpm/bond leaves the points unnamed
+        if key not in arrays:
+            arrays[key] = [float(v) for v in body.split()]
+    return arrays
+
+
+def write_atomically(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+def main():
+    run = sys.argv[1] if len(sys.argv) > 1 else "."
+    dt = float(sys.argv[2]) if len(sys.argv) > 2 else 2.0e-5
+    rows = [list(map(float, line.split())) for line in open(os.path.join(run, "breaks.txt"))
+            if line.strip() and not line.startswith("#")]
+    t = [r[0] for r in rows]
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(t, [r[1] for r in rows], color="tab:blue")
+    ax.set_xlabel("injection time [s]")
+    ax.set_ylabel("borehole pressure [Pa]", color="tab:blue")
+    vol = ax.twinx()
+    vol.plot(t, [r[2] * 1e6 for r in rows], color="tab:orange")
+    vol.set_ylabel("injected volume [cm^3 per m thickness]", color="tab:orange")
+    peak = max(range(len(rows)), key=lambda k: rows[k][1])
+    ax.axvline(t[peak], color="grey", lw=0.8, ls="--")
+    ax.set_title("breakdown: %.0f Pa at t = %.4f s" % (rows[peak][1], t[peak]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "pressure.png"), dpi=120)
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(t, [r[4] for r in rows], label="tension")
+    ax.plot(t, [r[5] for r in rows], label="shear")
+    ax.axvline(t[peak], color="grey", lw=0.8, ls="--", label="pressure peak")
+    ax.set_xlabel("injection time [s]")
+    ax.set_ylabel("broken bonds")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "bonds.png"), dpi=120)
+
+    dumps = sorted(glob.glob(os.path.join(run, "post", "grains_[0-9]*.vtp")),
+                   key=lambda p: int(re.search(r"_(\d+)\.vtp$", p).group(1)))
+    if dumps:
+        entries = "".join('    <DataSet timestep="%g" file="%s"/>\n'
+                          % (int(re.search(r"_(\d+)\.vtp$", p).group(1)) * dt,
+                             os.path.basename(p)) for p in dumps)
+        write_atomically(os.path.join(run, "post", "grains.pvd"),
+                         '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                         "  <Collection>\n" + entries + "  </Collection>\n</VTKFile>\n")
+        grains = vtk_arrays(dumps[-1])
+        fig, ax = plt.subplots(figsize=(7, 6))
+        xs, ys, rs = grains["Points"][0::3], grains["Points"][1::3], grains["radius"]
+        ax.add_collection(PatchCollection([Circle((x, y), r) for x, y, r in zip(xs, ys, rs)],
+                                          facecolor="0.85", edgecolor="0.6", linewidth=0.3))
+        cracks_path = os.path.join(run, "post", "cracks.vtp")
+        if os.path.exists(cracks_path):
+            cracks = vtk_arrays(cracks_path)
+            if cracks.get("Points"):
+                sc = ax.scatter(cracks["Points"][0::3], cracks["Points"][1::3], c=cracks["time"],
+                                s=8, cmap="plasma", zorder=3)
+                fig.colorbar(sc, ax=ax, label="break time [s] (LIGGGHTS time of the run)")
+        ax.set_aspect("equal")
+        ax.autoscale_view()
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title("broken bonds over the grains (last dump)")
+        fig.tight_layout()
+        fig.savefig(os.path.join(run, "crack_map.png"), dpi=120)
+    print("plot_hydrofrac.py: wrote pressure.png, bonds.png%s in %s"
+          % (", crack_map.png, post/grains.pvd" if dumps else "", os.path.abspath(run)))
+
+
+if __name__ == "__main__":
+    main()

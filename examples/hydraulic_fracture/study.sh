@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Parameter study of in.hydrofrac on one prepared sample: breakdown pressure P_b (peak borehole
+# pressure) against the isotropic confining stress (slope dP_b/dsigma, to compare with 2 for a
+# non-penetrating fluid, Hubbert & Willis 1957, and 1/(1 - eta) in [1, 2] for a penetrating one,
+# Haimson & Fairhurst 1967), the injection rate and the fluid viscosity. Writes one JSON line per
+# result (case keys hydrofrac_confinement_slope, hydrofrac_rate_trend, hydrofrac_viscosity_trend)
+# to study.jsonl and a table to study.txt, in the current directory.
+#
+#   examples/hydraulic_fracture/study.sh [BPLBM] [n_grains]     (default: build/bplbm, 3000)
+#   examples/hydraulic_fracture/study.sh build/bplbm 600         (the quick sample, ~2 minutes)
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+bplbm=$(realpath "${1:-$here/../../build/bplbm}")
+n_grains=${2:-3000}
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+t_inject=0.04
+start=$(date +%s)
+
+"$bplbm" -in "$here/in.prepare" -var n_grains "$n_grains" -log prepare.log > prepare.txt
+sample=$(pwd)/sample.restart
+
+# peak NAME VARS...: runs in.hydrofrac in NAME/ and prints its peak borehole pressure
+peak() {
+  local name=$1
+  shift
+  mkdir -p "$name"
+  (cd "$name" && "$bplbm" -in "$here/in.hydrofrac" -var sample "$sample" -var t_inject $t_inject \
+     -var out_every 100000 "$@" -log log.txt > screen.txt)
+  awk '!/^#/ && $2 > p { p = $2 } END { printf "%.6g\n", p }' "$name/breaks.txt"
+}
+
+: > study.txt
+sigmas=(50 100 150 200)
+pbs=()
+for s in "${sigmas[@]}"; do
+  pbs+=("$(peak "sigma_$s" -var sigma_xx -$s -var sigma_yy -$s)")
+  echo "sigma $s P_b ${pbs[-1]}" >> study.txt
+done
+# least-squares slope of P_b against sigma
+slope=$(printf '%s\n' "${sigmas[@]}" | paste - <(printf '%s\n' "${pbs[@]}") |
+  awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
+       END { printf "%.4g", (n * sxy - sx * sy) / (n * sxx - sx * sx) }')
+monotonic=$(printf '%s\n' "${pbs[@]}" | awk 'NR > 1 && $1 <= prev { bad = 1 } { prev = $1 }
+                                              END { print bad ? "false" : "true" }')
+q_lo=$(peak rate_lo -var q 5.0e-4)
+q_hi=$(peak rate_hi -var q 2.0e-3)
+nu_lo=$(peak nu_lo -var nu 5.0e-4)
+nu_hi=$(peak nu_hi -var nu 2.0e-3)
+echo "q 5e-4 P_b $q_lo; q 2e-3 P_b $q_hi; nu 5e-4 P_b $nu_lo; nu 2e-3 P_b $nu_hi" >> study.txt
+wall=$(( $(date +%s) - start ))
+
+awk -v slope="$slope" -v mono="$monotonic" -v qlo="$q_lo" -v qhi="$q_hi" -v nlo="$nu_lo" \
+    -v nhi="$nu_hi" -v n="$n_grains" -v wall="$wall" -v pbs="${pbs[*]}" 'BEGIN {
+  # slope within [1, 2] widened by 15%: [0.85, 2.3]
+  err = slope < 1 ? 1 - slope : (slope > 2 ? slope - 2 : 0)
+  pass = (err <= 0.15 * (slope < 1 ? 1 : 2)) && mono == "true"
+  printf "{\"case\":\"hydrofrac_confinement_slope\",\"quantity\":\"dPb_dsigma\",\"value\":%s,\"reference\":1.5,\"abs_error\":%g,\"tolerance\":0.15,\"pass\":%s,\"wall_s\":%d,\"monotonic\":%s,\"Pb\":\"%s\",\"grains\":%d,\"source\":\"examples/hydraulic_fracture/study.sh\"}\n", slope, err, pass ? "true" : "false", wall, mono, pbs, n
+  printf "{\"case\":\"hydrofrac_rate_trend\",\"quantity\":\"Pb_ratio_q4x\",\"value\":%g,\"reference\":1,\"abs_error\":%g,\"tolerance\":0,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,\"source\":\"examples/hydraulic_fracture/study.sh\"}\n", qhi / qlo, qhi / qlo - 1, qhi > qlo ? "true" : "false", wall, n
+  printf "{\"case\":\"hydrofrac_viscosity_trend\",\"quantity\":\"Pb_ratio_nu4x\",\"value\":%g,\"reference\":1,\"abs_error\":%g,\"tolerance\":0,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,\"source\":\"examples/hydraulic_fracture/study.sh\"}\n", nhi / nlo, nhi / nlo - 1, nhi > nlo ? "true" : "false", wall, n
+}' | tee study.jsonl
+cat study.txt
