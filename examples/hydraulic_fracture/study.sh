@@ -51,11 +51,16 @@ wall=$(( $(date +%s) - start ))
 
 awk -v slope="$slope" -v mono="$monotonic" -v qlo="$q_lo" -v qhi="$q_hi" -v nlo="$nu_lo" \
     -v nhi="$nu_hi" -v n="$n_grains" -v wall="$wall" -v pbs="${pbs[*]}" 'BEGIN {
-  # slope within [1, 2] widened by 15%: [0.85, 2.3]
+  src = "\"source\":\"examples/hydraulic_fracture/study.sh\""
+  # the slope must lie in [1, 2] within 15%: [0.85, 2.3]; error = distance from that band
   err = slope < 1 ? 1 - slope : (slope > 2 ? slope - 2 : 0)
-  pass = (err <= 0.15 * (slope < 1 ? 1 : 2)) && mono == "true"
-  printf "{\"case\":\"hydrofrac_confinement_slope\",\"quantity\":\"dPb_dsigma\",\"value\":%s,\"reference\":1.5,\"abs_error\":%g,\"tolerance\":0.15,\"pass\":%s,\"wall_s\":%d,\"monotonic\":%s,\"Pb\":\"%s\",\"grains\":%d,\"source\":\"examples/hydraulic_fracture/study.sh\"}\n", slope, err, pass ? "true" : "false", wall, mono, pbs, n
-  printf "{\"case\":\"hydrofrac_rate_trend\",\"quantity\":\"Pb_ratio_q4x\",\"value\":%g,\"reference\":1,\"abs_error\":%g,\"tolerance\":0,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,\"source\":\"examples/hydraulic_fracture/study.sh\"}\n", qhi / qlo, qhi / qlo - 1, qhi > qlo ? "true" : "false", wall, n
-  printf "{\"case\":\"hydrofrac_viscosity_trend\",\"quantity\":\"Pb_ratio_nu4x\",\"value\":%g,\"reference\":1,\"abs_error\":%g,\"tolerance\":0,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,\"source\":\"examples/hydraulic_fracture/study.sh\"}\n", nhi / nlo, nhi / nlo - 1, nhi > nlo ? "true" : "false", wall, n
+  lim = slope < 1 ? 0.15 : 0.3
+  ok = (err <= lim && mono == "true") ? "true" : "false"
+  printf "{\"case\":\"hydrofrac_confinement_slope\",\"quantity\":\"dPb_dsigma\",\"value\":%s,\"reference\":1.5,\"abs_error\":%g,\"tolerance\":%g,\"pass\":%s,\"wall_s\":%d,\"monotonic\":%s,\"Pb\":\"%s\",\"grains\":%d,%s}\n", slope, err, lim, ok, wall, mono, pbs, n, src
+  # trends: pass when the breakdown pressure rises with the rate (viscosity): ratio > 1
+  ok = qhi > qlo ? "true" : "false"
+  printf "{\"case\":\"hydrofrac_rate_trend\",\"quantity\":\"Pb_ratio_q_x4\",\"value\":%g,\"reference\":1,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,%s}\n", qhi / qlo, ok, wall, n, src
+  ok = nhi > nlo ? "true" : "false"
+  printf "{\"case\":\"hydrofrac_viscosity_trend\",\"quantity\":\"Pb_ratio_nu_x4\",\"value\":%g,\"reference\":1,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,%s}\n", nhi / nlo, ok, wall, n, src
 }' | tee study.jsonl
 cat study.txt

@@ -1,10 +1,10 @@
 // The quick case of examples/hydraulic_fracture: in.prepare (about 600 grains) once, then
 // in.hydrofrac under anisotropic in-situ stress (both ways) and with a closed outer boundary.
-// Checks breakdown (the borehole pressure rises, peaks and drops; below half the peak fewer than
-// 1% of the bonds break; the LB density deviation stays below 5%), the crack orientation along
-// the larger compression, and the fluid mass balance. The crack orientation is the major axis of
-// the second-moment tensor of the broken-bond contact points about the borehole centre (read from
-// post/cracks.vtp of fix bpm/bond).
+// Checks the stress the confined sample carries, breakdown (the borehole pressure rises, peaks and
+// drops; below half the peak fewer than 1% of the bonds break; the LB density deviation stays
+// below 5%), the crack orientation along the larger compression, and the fluid mass balance. The
+// crack orientation is the major axis of the second-moment tensor of the broken-bond contact points
+// about the borehole centre (read from post/cracks.vtp of fix bpm/bond).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,6 +115,22 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   const bplbm::Stopwatch clock;
   const auto run = fracture("aniso_x", {{"sigma_xx", "-200"}, {"sigma_yy", "-100"}});
   ASSERT_EQ(run.status, 0) << tail(run.text);
+  // Stress boundary: Love-Weber mean stress (compute stress/atom) of the whole confined sample over
+  // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (the
+  // issue's interior measure, reported).
+  const std::vector<double> whole = numbers_after(run.text, "hydrofrac_confined_whole measured");
+  const std::vector<double> annulus = numbers_after(run.text, "hydrofrac_confined applied");
+  ASSERT_EQ(whole.size(), 3u) << tail(run.text);
+  ASSERT_GE(annulus.size(), 6u) << tail(run.text);
+  const char* axis[2] = {"xx", "yy"};
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_TRUE(bplbm::report_relative("hydrofrac_stress_boundary",
+                                       std::string("sample_mean_stress_") + axis[c], whole[c],
+                                       annulus[c], 0.05, clock.seconds()));
+    bplbm::report_relative(
+        "hydrofrac_stress_boundary", std::string("annulus_mean_stress_") + axis[c], annulus[3 + c],
+        annulus[c], 0.05, clock.seconds(), bplbm::JsonLine().add("asserted", false));
+  }
   const auto rows = read_table(run.dir + "/breaks.txt");
   ASSERT_GT(rows.size(), 10u);
   std::size_t peak = 0;
