@@ -27,8 +27,9 @@ using bplbm_test::tail;
 
 constexpr double kPi = 3.14159265358979323846;
 const std::string kExample = HYDROFRAC_EXAMPLE;
-// Settings of the quick case (the defaults of in.hydrofrac, shorter, no VTK of fluid and grains).
-const bplbm_test::Vars kQuick = {{"t_inject", "0.04"}, {"out_every", "100000"}};
+// Settings of the quick case (slower injection and shorter than the default, no VTK output).
+const bplbm_test::Vars kQuick = {
+    {"q", "1.0e-3"}, {"t_confine", "0.04"}, {"t_inject", "0.04"}, {"out_every", "100000"}};
 
 // Columns of breaks.txt.
 enum Column { kTime, kPressure, kInjected, kIntact, kTensile, kShear, kFluidMass, kDeviation };
