@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -40,14 +39,24 @@ struct Orientation {
   double anisotropy = 0.0;  // major / minor eigenvalue
 };
 
+// The numbers of the Points DataArray of a VTK XML file written by fix bpm/bond ("" if none).
+// (std::find, not std::regex: libstdc++'s regex recurses per character and overflows the stack
+// on large arrays.)
+std::string points_text(const std::string& vtp) {
+  const std::string text = read_text(vtp);
+  const std::size_t points = text.find("<Points>");
+  if (points == std::string::npos) return "";
+  const std::size_t begin = text.find('>', text.find("<DataArray", points));
+  const std::size_t end = text.find('<', begin);
+  return begin == std::string::npos || end == std::string::npos
+             ? ""
+             : text.substr(begin + 1, end - begin - 1);
+}
+
 // Second-moment tensor of the crack points (x, y) of a fix bpm/bond VTK file about (0, 0).
 Orientation crack_orientation(const std::string& vtp) {
   Orientation o;
-  const std::string text = read_text(vtp);
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex("<Points>\\s*<DataArray[^>]*>([^<]*)</DataArray>")))
-    return o;
-  std::istringstream in(m[1].str());
+  std::istringstream in(points_text(vtp));
   double x, y, z, sxx = 0, syy = 0, sxy = 0;
   while (in >> x >> y >> z) {
     sxx += x * x;
@@ -60,6 +69,23 @@ Orientation crack_orientation(const std::string& vtp) {
   const double mean = 0.5 * (sxx + syy), half = std::hypot(0.5 * (sxx - syy), sxy);
   o.anisotropy = (mean + half) / (mean - half);
   return o;
+}
+
+// Fabric anisotropy 2 |F1 - F2| / (F1 + F2) of the bond directions n (F = mean n (x) n) of a fix
+// bpm/bond intact-bond VTK file (line k joins points 2k and 2k + 1); -1 if there are none.
+double fabric_anisotropy(const std::string& vtp) {
+  std::istringstream in(points_text(vtp));
+  double a[3], b[3], fxx = 0, fyy = 0, fxy = 0;
+  int n = 0;
+  while (in >> a[0] >> a[1] >> a[2] >> b[0] >> b[1] >> b[2]) {
+    const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+    fxx += dx * dx / l2;
+    fyy += dy * dy / l2;
+    fxy += dx * dy / l2;
+    ++n;
+  }
+  if (n == 0) return -1.0;
+  return 2 * std::hypot(0.5 * (fxx - fyy), fxy) / (fxx + fyy);
 }
 
 // Smallest angle between two axes (degrees, in [0, 90]).
@@ -106,6 +132,11 @@ TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
       bplbm::report_absolute("sample_packing", "area_fraction", v[0], 0.82, 0.02, prepare_s_));
   EXPECT_TRUE(
       bplbm::report_absolute("sample_packing", "contact_number", v[1], 3.5, 0.5, prepare_s_));
+  // Isotropy: a random isotropic fabric of N bonds has an anisotropy of about sqrt(2 / N) (0.05
+  // for the ~900 bonds of the quick sample).
+  EXPECT_TRUE(bplbm::report_absolute("sample_packing", "fabric_anisotropy",
+                                     fabric_anisotropy(prepared_.dir + "/sample_bonds.vtp"), 0.0,
+                                     0.1, prepare_s_));
   EXPECT_TRUE(
       bplbm::report_absolute("sample_packing", "locked_in_ratio", v[4], 0.0, 0.05, prepare_s_));
 }
