@@ -19,6 +19,7 @@ TEST(Examples, HydraulicFractureBreaksBondsNearTheBorehole) {
                                          {{"sample", prepared.dir + "/sample.restart"},
                                           {"p_ramp", "1200"},
                                           {"t_ramp", "0.01"},
+                                          {"t_confine", "0.04"},
                                           {"t_inject", "0.015"}});
   ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
   const auto rows = bplbm_test::read_table(run.dir + "/breaks.txt");
