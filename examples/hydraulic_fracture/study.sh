@@ -4,7 +4,9 @@
 # non-penetrating fluid, Hubbert & Willis 1957, and 1/(1 - eta) in [1, 2] for a penetrating one,
 # Haimson & Fairhurst 1967), the injection rate and the fluid viscosity. Writes one JSON line per
 # result (case keys hydrofrac_confinement_slope, hydrofrac_rate_trend, hydrofrac_viscosity_trend)
-# to study.jsonl and a table to study.txt, in the current directory.
+# to study.jsonl and a table to study.txt, in the current directory. A run whose pressure is still
+# rising at the end of the injection (T_INJECT, default 0.08 s) has no breakdown: its P_b is
+# listed negative and fails the checks.
 #
 #   examples/hydraulic_fracture/study.sh [BPLBM] [n_grains]     (default: build/bplbm, 3000)
 #   examples/hydraulic_fracture/study.sh build/bplbm 600         (the quick sample, ~2 minutes)
@@ -13,34 +15,36 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 bplbm=$(realpath "${1:-$here/../../build/bplbm}")
 n_grains=${2:-3000}
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
-t_inject=0.04
+t_inject=${T_INJECT:-0.08}
 start=$(date +%s)
 
 "$bplbm" -in "$here/in.prepare" -var n_grains "$n_grains" -log prepare.log > prepare.txt
 sample=$(pwd)/sample.restart
 
-# peak NAME VARS...: runs in.hydrofrac in NAME/ and prints its peak borehole pressure
+# peak NAME VARS...: runs in.hydrofrac in NAME/ and prints its peak borehole pressure; a
+# maximum in the last 10% of the injection time is no breakdown peak: it is printed negated
 peak() {
   local name=$1
   shift
   mkdir -p "$name"
   (cd "$name" && "$bplbm" -in "$here/in.hydrofrac" -var sample "$sample" -var t_inject $t_inject \
      -var out_every 100000 "$@" -log log.txt > screen.txt)
-  awk '!/^#/ && $2 > p { p = $2 } END { printf "%.6g\n", p }' "$name/breaks.txt"
+  awk '!/^#/ { n++; if ($2 > p) { p = $2; k = n } }
+       END { printf "%.6g\n", (k > 0.9 * n ? -p : p) }' "$name/breaks.txt"
 }
 
 : > study.txt
 sigmas=(50 100 150 200)
 pbs=()
 for s in "${sigmas[@]}"; do
-  pbs+=("$(peak "sigma_$s" -var sigma_xx -$s -var sigma_yy -$s)")
+  pbs+=("$(peak "sigma_$s" -var sigma_xx "-$s" -var sigma_yy "-$s")")
   echo "sigma $s P_b ${pbs[-1]}" >> study.txt
 done
 # least-squares slope of P_b against sigma
 slope=$(printf '%s\n' "${sigmas[@]}" | paste - <(printf '%s\n' "${pbs[@]}") |
   awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
        END { printf "%.4g", (n * sxy - sx * sy) / (n * sxx - sx * sx) }')
-monotonic=$(printf '%s\n' "${pbs[@]}" | awk 'NR > 1 && $1 <= prev { bad = 1 } { prev = $1 }
+monotonic=$(printf '%s\n' "${pbs[@]}" | awk '$1 < 0 || (NR > 1 && $1 <= prev) { bad = 1 } { prev = $1 }
                                               END { print bad ? "false" : "true" }')
 q_lo=$(peak rate_lo -var q 5.0e-4)
 q_hi=$(peak rate_hi -var q 2.0e-3)
@@ -58,9 +62,9 @@ awk -v slope="$slope" -v mono="$monotonic" -v qlo="$q_lo" -v qhi="$q_hi" -v nlo=
   ok = (err <= lim && mono == "true") ? "true" : "false"
   printf "{\"case\":\"hydrofrac_confinement_slope\",\"quantity\":\"dPb_dsigma\",\"value\":%s,\"reference\":1.5,\"abs_error\":%g,\"tolerance\":%g,\"pass\":%s,\"wall_s\":%d,\"monotonic\":%s,\"Pb\":\"%s\",\"grains\":%d,%s}\n", slope, err, lim, ok, wall, mono, pbs, n, src
   # trends: pass when the breakdown pressure rises with the rate (viscosity): ratio > 1
-  ok = qhi > qlo ? "true" : "false"
+  ok = qhi > qlo && qlo > 0 ? "true" : "false"
   printf "{\"case\":\"hydrofrac_rate_trend\",\"quantity\":\"Pb_ratio_q_x4\",\"value\":%g,\"reference\":1,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,%s}\n", qhi / qlo, ok, wall, n, src
-  ok = nhi > nlo ? "true" : "false"
+  ok = nhi > nlo && nlo > 0 ? "true" : "false"
   printf "{\"case\":\"hydrofrac_viscosity_trend\",\"quantity\":\"Pb_ratio_nu_x4\",\"value\":%g,\"reference\":1,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,%s}\n", nhi / nlo, ok, wall, n, src
 }' | tee study.jsonl
 cat study.txt
