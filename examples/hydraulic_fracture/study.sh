@@ -27,7 +27,7 @@ peak() {
   local name=$1
   shift
   mkdir -p "$name"
-  (cd "$name" && "$bplbm" -in "$here/in.hydrofrac" -var sample "$sample" -var t_inject $t_inject \
+  (cd "$name" && "$bplbm" -in "$here/in.hydrofrac" -var sample "$sample" -var t_inject "$t_inject" \
      -var out_every 100000 "$@" -log log.txt > screen.txt)
   awk '!/^#/ { n++; if ($2 > p) { p = $2; k = n } }
        END { printf "%.6g\n", (k > 0.9 * n ? -p : p) }' "$name/breaks.txt"
