@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   cmake g++ make
   patch dpkg-dev  # patches/install_into.sh; dpkg-source for the in-tree test's source package
+  python3-matplotlib python3-vtk9  # plots of examples/hydraulic_fracture (VTK files read with VTK)
 )
 
 missing=()
