@@ -65,8 +65,10 @@ debian_source() {
   dsc=$(first_file "$apt"/liggghts_*.dsc)
   orig=$(first_file "$apt"/liggghts_*.orig.tar.*)
   debian=$(first_file "$apt"/liggghts_*.debian.tar.*)
-  [ -n "$dsc" ] && [ -n "$orig" ] ||
-    { echo "in_tree_build: apt-get source liggghts fetched no .dsc or no source tarball" >&2; exit 1; }
+  if [ -z "$dsc" ] || [ -z "$orig" ]; then
+    echo "in_tree_build: apt-get source liggghts fetched no .dsc or no source tarball" >&2
+    exit 1
+  fi
   # The tarballs as the package's .dsc lists them (apt checks this on download; we reuse files).
   local f
   for f in "$orig" $debian; do
@@ -122,11 +124,11 @@ compare_case() {  # NAME SCRIPT [ -var ... ]
   local name=$1 script=$2 np exe dir
   shift 2
   for np in 1 2; do
-    for exe in bplbm lmp; do
-      dir=$work/runs/$name/np$np/$exe
+    for exe in "$bplbm" "$lmp"; do
+      dir=$work/runs/$name/np$np/$([ "$exe" = "$lmp" ] && echo lmp || echo bplbm)
       rm -rf "$dir" && mkdir -p "$dir"
       if ! (cd "$dir" && OMP_NUM_THREADS=1 "$mpiexec" --allow-run-as-root --oversubscribe -np "$np" \
-        "${!exe}" -in "$script" "$@" -echo none -log log.txt >screen.txt 2>&1); then
+        "$exe" -in "$script" "$@" -echo none -log log.txt >screen.txt 2>&1); then
         echo "in_tree_build: $name on $np rank(s) with $exe failed:" >&2
         tail -n 20 "$dir/screen.txt" >&2
         exit 1

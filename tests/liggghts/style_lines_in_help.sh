@@ -31,7 +31,7 @@ while IFS= read -r line; do
     section_names "$kind" | grep -qxF "$name" ||
       { echo "$exe -h does not list '$name' among its $kind styles"; failed=1; }
   else
-    keyword=$(tr 'A-Z' 'a-z' <<<"$kind")
+    keyword=${kind,,}
     [ "$keyword" = pair ] && keyword=pair_style
     awk -v keyword="$keyword" -v name="$name" '
       /^\* bplbm styles/ { inside = 1; next }
