@@ -12,3 +12,11 @@ if(BPLBM_WITH_MPI)
   target_include_directories(cavity3d PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_link_libraries(cavity3d PRIVATE lbm bplbm_flags)
 endif()
+
+# Studies (BENCHMARKS.md, "Run time against error" and "Stability envelope"): run through
+# bench/accuracy_vs_time.sh and bench/stability.sh [--quick] [--out DIR], which also plot.
+foreach(study accuracy_vs_time stability)
+  add_executable(${study} ${study}.cpp)
+  target_include_directories(${study} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  target_link_libraries(${study} PRIVATE lbm bplbm_flags)
+endforeach()

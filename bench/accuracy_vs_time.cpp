@@ -1,0 +1,206 @@
+// Run time against error for decaying vortices in periodic boxes with exact Navier-Stokes
+// solutions (the flows of tests/lbm/taylor_green_test.cpp):
+//  2D: Taylor-Green vortex (Taylor & Green 1937), D2Q9.
+//  3D: Arnold-Beltrami-Childress (ABC) flow, curl u = k u, decaying as exp(-nu k^2 t), D3Q19
+//      (the 3D Taylor-Green vortex is not an exact solution, so it has no error to measure).
+// Each setting (collision model BGK or TRT, double or float populations, tau) runs at several
+// resolutions N under diffusive scaling (tau fixed, amplitude u0 ~ 1/N) at one Reynolds number
+// (u0 ~ nu: a larger tau takes fewer steps at a larger Mach number) until half the amplitude has
+// decayed; the error is the relative L2 velocity error there, the cost the wall time of the steps
+// (best of a few repeats) and the cell updates.
+//
+//   accuracy_vs_time [--quick] [--out DIR] [--threads T]
+//
+// Writes DIR/accuracy_vs_time.csv (one row per run) and, per flow, one JSON line (case
+// pareto_taylor_green, field `flow`): the cheapest run reaching 1% and 5% error.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench_options.hpp"
+#include "json_line.hpp"
+#include "lbm/io/atomic_file.hpp"
+#include "lbm/lbm.hpp"
+#include "validation_result.hpp"
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double reference_tau = 0.8;  // the tau of tests/lbm/taylor_green_test.cpp
+
+// The exact decaying flow in a periodic box of n cells (wavenumber 2 pi / n).
+struct Vortex {
+  int dims;
+  int n;
+  double tau;
+  static double viscosity(double t) { return (t - 0.5) / 3; }
+  double nu() const { return viscosity(tau); }
+  // Ma 0.07 (2D) / 0.1 (3D) at N = 16 and tau 0.8; the same Reynolds number at every tau.
+  double u0() const { return (dims == 2 ? 0.04 : 0.03) * 16 / n * nu() / viscosity(reference_tau); }
+  double k() const { return 2 * pi / n; }
+  // Velocity decay rate: 2 nu k^2 (2D Taylor-Green), nu k^2 (ABC flow).
+  double rate() const { return (dims == 2 ? 2 : 1) * nu() * k() * k(); }
+  long half_decay_steps() const { return std::lround(std::log(2.0) / rate()); }
+
+  std::array<double, 3> velocity(double x, double y, double z, double t) const {
+    const double a = u0() * std::exp(-rate() * t), kk = k();
+    if (dims == 2)
+      return {-a * std::cos(kk * x) * std::sin(kk * y), a * std::sin(kk * x) * std::cos(kk * y), 0};
+    return {a * (std::sin(kk * z) + std::cos(kk * y)), a * (std::sin(kk * x) + std::cos(kk * z)),
+            a * (std::sin(kk * y) + std::cos(kk * x))};
+  }
+  // Pressure: -u0^2/4 (cos 2kx + cos 2ky) decaying at twice the velocity's rate (2D);
+  // -|u|^2 / 2 for a Beltrami field (3D).
+  double pressure(double x, double y, double z, double t) const {
+    if (dims == 2)
+      return -u0() * u0() / 4 * (std::cos(2 * k() * x) + std::cos(2 * k() * y)) *
+             std::exp(-2 * rate() * t);
+    const auto v = velocity(x, y, z, t);
+    return -0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  }
+};
+
+struct Sample {
+  std::string flow, collision, precision;
+  double tau = 0;
+  int n = 0;
+  long steps = 0;
+  double cell_updates = 0, seconds = 0, error = 0;
+  std::string setting() const {
+    char t[16];
+    std::snprintf(t, sizeof t, "%g", tau);
+    return collision + " " + precision + " tau " + t;
+  }
+};
+
+const char* name(lbm::CollisionModel m) {
+  return m == lbm::CollisionModel::trt ? "TRT" : "BGK";
+}
+
+// One run: the relative L2 velocity error after half the decay and the fastest of the timed
+// repeats (each from the initial state; repeated while they add up to under 0.3 s).
+template <class L, class T>
+Sample run(const Vortex& vortex, lbm::CollisionModel model) {
+  lbm::FluidConfig config;
+  config.tau = vortex.tau;
+  config.collision = model;
+  config.guard_interval = 0;
+  const int n = vortex.n;
+  const lbm::Extent extent = L::D == 2 ? lbm::Extent{n, n, 1} : lbm::Extent{n, n, n};
+  const long steps = vortex.half_decay_steps();
+  Sample s;
+  s.flow = L::D == 2 ? "taylor_green_2d" : "abc_3d";
+  s.collision = name(model);
+  s.precision = sizeof(T) == 4 ? "float" : "double";
+  s.tau = vortex.tau;
+  s.n = n;
+  s.steps = steps;
+  s.cell_updates = double(extent[0]) * extent[1] * extent[2] * double(steps);
+  s.seconds = std::numeric_limits<double>::infinity();
+  double total = 0;
+  for (int repeat = 0; repeat < 5 && (repeat == 0 || total < 0.3); ++repeat) {
+    lbm::Solver<L, T> fluid(extent, config);
+    fluid.initialize([&](long x, long y, long z, double& rho, std::array<double, 3>& u) {
+      u = vortex.velocity(double(x), double(y), double(z), 0);
+      rho = 1 + vortex.pressure(double(x), double(y), double(z), 0) / L::cs2;
+    });
+    bplbm::Stopwatch clock;
+    fluid.run(steps);
+    const double seconds = clock.seconds();
+    total += seconds;
+    s.seconds = std::min(s.seconds, seconds);
+    if (repeat > 0) continue;
+    double err = 0, norm = 0;
+    for (int z = 0; z < extent[2]; ++z)
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          const auto u = fluid.velocity(x, y, z);
+          const auto ue = vortex.velocity(x, y, z, double(steps));
+          for (int a = 0; a < 3; ++a) {
+            err += (u[a] - ue[a]) * (u[a] - ue[a]);
+            norm += ue[a] * ue[a];
+          }
+        }
+    s.error = std::sqrt(err / norm);
+  }
+  return s;
+}
+
+// The cheapest sample (least wall time) of `flow` whose error is at most `target`, or null.
+const Sample* cheapest(const std::vector<Sample>& samples, const std::string& flow, double target) {
+  const Sample* best = nullptr;
+  for (const Sample& s : samples)
+    if (s.flow == flow && s.error <= target && (!best || s.seconds < best->seconds)) best = &s;
+  return best;
+}
+
+void add_cheapest(bplbm::JsonLine& line, const std::string& tag, const Sample* s) {
+  line.add("setting_" + tag, s ? s->setting() + " N=" + std::to_string(s->n) : "none reached")
+      .add("wall_s_" + tag, s ? s->seconds : std::nan(""))
+      .add("error_" + tag, s ? s->error : std::nan(""));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto options = bplbm::BenchOptions::parse(argc, argv);
+  const std::vector<int> n2d = options.quick
+                                   ? std::vector<int>{8, 12, 16, 24, 32, 48, 64, 96}
+                                   : std::vector<int>{8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+  const std::vector<int> n3d = options.quick ? std::vector<int>{6, 8, 12, 16, 24, 32}
+                                             : std::vector<int>{6, 8, 12, 16, 24, 32, 48, 64};
+  std::vector<Sample> samples;
+  auto report = [&](const Sample& s) {
+    std::printf("%-16s %s %-6s tau %.1f N=%4d steps=%6ld  %8.4f s  %6.1f MLUPS  L2 error %.3e\n",
+                s.flow.c_str(), s.collision.c_str(), s.precision.c_str(), s.tau, s.n, s.steps,
+                s.seconds, s.cell_updates / s.seconds / 1e6, s.error);
+    std::fflush(stdout);
+    samples.push_back(s);
+  };
+  // Float against double at the reference tau; tau 0.6 and 1.0 in double.
+  for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt}) {
+    for (int n : n2d) {
+      report(run<lbm::D2Q9, double>({2, n, reference_tau}, model));
+      report(run<lbm::D2Q9, float>({2, n, reference_tau}, model));
+      for (double tau : {0.6, 1.0}) report(run<lbm::D2Q9, double>({2, n, tau}, model));
+    }
+    for (int n : n3d) {
+      report(run<lbm::D3Q19, double>({3, n, reference_tau}, model));
+      report(run<lbm::D3Q19, float>({3, n, reference_tau}, model));
+      for (double tau : {0.6, 1.0}) report(run<lbm::D3Q19, double>({3, n, tau}, model));
+    }
+  }
+
+  std::ostringstream csv;
+  csv << "flow,collision,precision,tau,n,steps,cell_updates,wall_s,mlups,l2_error\n";
+  for (const Sample& s : samples) {
+    char row[256];
+    std::snprintf(row, sizeof row, "%s,%s,%s,%g,%d,%ld,%.0f,%.6g,%.4g,%.6g\n", s.flow.c_str(),
+                  s.collision.c_str(), s.precision.c_str(), s.tau, s.n, s.steps, s.cell_updates,
+                  s.seconds, s.cell_updates / s.seconds / 1e6, s.error);
+    csv << row;
+  }
+  const std::string path = options.out + "/accuracy_vs_time.csv";
+  lbm::io::write_file_atomically(path, csv.str());
+  std::printf("accuracy_vs_time: %zu runs -> %s\n", samples.size(), path.c_str());
+
+  for (const char* flow : {"taylor_green_2d", "abc_3d"}) {
+    const Sample* one = cheapest(samples, flow, 0.01);
+    bplbm::JsonLine line;
+    line.add("case", "pareto_taylor_green")
+        .add("flow", flow)
+        .add("quantity", "wall_s_to_1pct_l2_error")
+        .add("value", one ? one->seconds : std::nan(""));
+    add_cheapest(line, "1pct", one);
+    add_cheapest(line, "5pct", cheapest(samples, flow, 0.05));
+    line.add("threads", options.threads)
+        .add("command",
+             std::string("bench/accuracy_vs_time.sh") + (options.quick ? " --quick" : ""))
+        .emit();
+  }
+  return 0;
+}
