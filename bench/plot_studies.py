@@ -1,0 +1,137 @@
+#!/usr/bin/python3
+"""Plots and Markdown tables of the study benchmarks from their CSV files.
+
+  plot_studies.py accuracy_vs_time DIR   DIR/accuracy_vs_time.csv -> accuracy_vs_time.png, .md
+  plot_studies.py stability DIR          DIR/stability.csv, stability_runs.csv -> stability.png, .md
+
+Needs python3-matplotlib (scripts/install_deps.sh).
+"""
+import csv
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+FLOW_TITLES = {"taylor_green_2d": "Taylor-Green 2D (D2Q9)", "abc_3d": "ABC flow 3D (D3Q19)"}
+TARGETS = (0.01, 0.05)
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def setting(row):
+    return f"{row['collision']} {row['precision']} tau {row['tau']}"
+
+
+def pareto_front(rows):
+    """Runs no other run beats in both wall time and error, by increasing wall time."""
+    front, best = [], float("inf")
+    for r in sorted(rows, key=lambda r: (float(r["wall_s"]), float(r["l2_error"]))):
+        if float(r["l2_error"]) < best:
+            front.append(r)
+            best = float(r["l2_error"])
+    return front
+
+
+def cheapest(rows, target):
+    hits = [r for r in rows if float(r["l2_error"]) <= target]
+    return min(hits, key=lambda r: float(r["wall_s"])) if hits else None
+
+
+def accuracy(out):
+    rows = read(f"{out}/accuracy_vs_time.csv")
+    flows = [f for f in FLOW_TITLES if any(r["flow"] == f for r in rows)]
+    fig, axes = plt.subplots(1, len(flows), figsize=(6.4 * len(flows), 5), squeeze=False)
+    md = ["| flow | target L2 error | cheapest setting | N | steps | wall s | error |",
+          "|---|---|---|---|---|---|---|"]
+    front_md = ["| flow | setting | N | wall s | MLUPS | L2 error |", "|---|---|---|---|---|---|"]
+    for ax, flow in zip(axes[0], flows):
+        flow_rows = [r for r in rows if r["flow"] == flow]
+        curves = defaultdict(list)
+        for r in flow_rows:
+            curves[setting(r)].append(r)
+        for name, curve in sorted(curves.items()):
+            curve.sort(key=lambda r: int(r["n"]))
+            style = "--" if "float" in name else "-"
+            ax.loglog([float(r["wall_s"]) for r in curve], [float(r["l2_error"]) for r in curve],
+                      style, marker="o", markersize=3, label=name)
+        front = pareto_front(flow_rows)
+        ax.loglog([float(r["wall_s"]) for r in front], [float(r["l2_error"]) for r in front],
+                  "k-", drawstyle="steps-post", linewidth=2.5, alpha=0.35, label="Pareto front")
+        for target in TARGETS:
+            ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
+            best = cheapest(flow_rows, target)
+            md.append(f"| {flow} | {target:.0%} | " + (
+                f"{setting(best)} | {best['n']} | {best['steps']} | {float(best['wall_s']):.3g} "
+                f"| {float(best['l2_error']):.3g} |" if best else "none reached | | | | |"))
+        for r in front:
+            front_md.append(f"| {flow} | {setting(r)} | {r['n']} | {float(r['wall_s']):.3g} | "
+                            f"{float(r['mlups']):.0f} | {float(r['l2_error']):.3g} |")
+        ax.set_title(FLOW_TITLES[flow])
+        ax.set_xlabel("wall time of the steps [s] (one thread)")
+        ax.set_ylabel("relative L2 velocity error at half decay")
+        ax.grid(True, which="both", linewidth=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(f"{out}/accuracy_vs_time.png", dpi=80)
+    with open(f"{out}/accuracy_vs_time.md", "w") as f:
+        f.write("\n".join(md) + "\n\nPareto front:\n\n" + "\n".join(front_md) + "\n")
+    print(f"plot_studies: {out}/accuracy_vs_time.png, {out}/accuracy_vs_time.md")
+
+
+def stability(out):
+    runs = read(f"{out}/stability_runs.csv")
+    edges = read(f"{out}/stability.csv")
+    models = list(dict.fromkeys(r["model"] for r in runs))
+    fig, axes = plt.subplots(1, 2, figsize=(13, 0.5 * len(models) + 2.5))
+    for ax, sweep, x_key, label in ((axes[0], "reynolds", "reynolds", "Reynolds number (lid Ma 0.17)"),
+                                    (axes[1], "mach", "lid_mach", "lid Mach number")):
+        for y, model in enumerate(models):
+            points = [r for r in runs if r["sweep"] == sweep and r["model"] == model]
+            for stable, marker, color in (("1", "o", "tab:green"), ("0", "x", "tab:red")):
+                xs = [float(r[x_key]) for r in points if r["stable"] == stable]
+                ax.scatter(xs, [y] * len(xs), marker=marker, color=color, s=22)
+        ax.set_xscale("log")
+        ax.set_yticks(range(len(models)))
+        ax.set_yticklabels(models)
+        ax.set_xlabel(label)
+        ax.grid(True, which="both", axis="x", linewidth=0.3)
+    n, steps = edges[0]["n"], edges[0]["steps"]
+    re_fixed = [r for r in runs if r["sweep"] == "mach"][0]["reynolds"]
+    axes[0].set_title(f"cavity {n}^2, {steps} steps: stable (o) / guard tripped (x)")
+    axes[1].set_title(f"cavity {n}^2, Re {float(re_fixed):.0f}, {steps} steps")
+    fig.tight_layout()
+    fig.savefig(f"{out}/stability.png", dpi=80)
+
+    md = ["| model | largest stable Re | tau there | first failing Re | failing step | limit crossed "
+          "| largest stable lid Ma | first failing lid Ma | limit crossed |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    by = {(e["sweep"], e["model"]): e for e in edges}
+
+    def edge_cells(e, value_key, fail_key):
+        if e["bracketed"] == "1":
+            return (f"{float(e[value_key]):.4g}", f"{float(e[fail_key]):.4g}", e["limit_crossed"])
+        return (f">= {float(e[value_key]):.4g} (whole range stable)", "", "")
+
+    for model in models:
+        re_e, ma_e = by[("reynolds", model)], by[("mach", model)]
+        re_stable, re_fail, re_limit = edge_cells(re_e, "stable_reynolds", "failing_reynolds")
+        ma_stable, ma_fail, ma_limit = edge_cells(ma_e, "stable_lid_mach", "failing_lid_mach")
+        tau = f"{float(re_e['stable_tau']):.5f}"
+        step = re_e["failing_step"] if re_e["bracketed"] == "1" else ""
+        md.append(f"| {model} | {re_stable} | {tau} | {re_fail} | {step} | {re_limit} | "
+                  f"{ma_stable} | {ma_fail} | {ma_limit} |")
+    with open(f"{out}/stability.md", "w") as f:
+        f.write("\n".join(md) + "\n")
+    print(f"plot_studies: {out}/stability.png, {out}/stability.md")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3 or sys.argv[1] not in ("accuracy_vs_time", "stability"):
+        sys.exit(__doc__)
+    {"accuracy_vs_time": accuracy, "stability": stability}[sys.argv[1]](sys.argv[2])
