@@ -9,6 +9,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   libeigen3-dev libvtk9-dev
   libgtest-dev libbenchmark-dev
+  python3-matplotlib
   cmake g++ make
 )
 
