@@ -11,8 +11,16 @@
 //
 //   accuracy_vs_time [--quick] [--out DIR] [--threads T]
 //
+// Schaefer & Turek (1996) benchmark 2D-1 (the set-up of tests/imb/schaefer_turek_test.cpp: Re 20,
+// the cylinder an IMB disc, tau 0.7, diffusive scaling): drag coefficient cD against the
+// reference for B1 and B2 weighting, BGK and TRT, several cells per diameter, each from a
+// Poiseuille start until consecutive acoustic-period means of cD change by less than 1e-3 (at
+// most 40 periods); the cost is the wall time of the whole run (IMB sweep included). A run the
+// guard stops is a row with error nan.
+//
 // Writes DIR/accuracy_vs_time.csv (one row per run) and, per flow, one JSON line (case
-// pareto_taylor_green, field `flow`): the cheapest run reaching 1% and 5% error.
+// pareto_taylor_green, field `flow`; pareto_schaefer_turek): the cheapest run reaching 1% and 5%
+// error.
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -23,8 +31,10 @@
 
 #include "bench_options.hpp"
 #include "json_line.hpp"
+#include "lbm/imb/immersed_boundary.hpp"
 #include "lbm/io/atomic_file.hpp"
 #include "lbm/lbm.hpp"
+#include "lbm/units.hpp"
 #include "validation_result.hpp"
 
 namespace {
@@ -130,6 +140,77 @@ Sample run(const Vortex& vortex, lbm::CollisionModel model) {
   return s;
 }
 
+// Schaefer-Turek 2D-1 at `cells_per_diameter`: the relative cD error of the steady state
+// (reference values: ../shared/REFERENCES.md). Lattice placement as in the test: the channel
+// height a whole number of cells, walls half a cell outside, inlet and outlet at ghost nodes.
+Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
+                      lbm::CollisionModel model) {
+  constexpr double length = 2.2, height = 0.41, cylinder_x = 0.2, cylinder_y = 0.2;
+  constexpr double diameter = 0.1, viscosity = 1e-3, u_max = 0.3, cd_reference = 5.57953523384;
+  constexpr double st_tau = 0.7, steady_change = 1e-3;
+  constexpr int max_periods = 40;
+  const double dx = diameter / cells_per_diameter;
+  const lbm::Units units = lbm::Units::from_tau(dx, viscosity, 1.0, st_tau);
+  const int ny = int(std::lround(height / dx)), nx = int(std::lround(length / dx)) - 1;
+  lbm::FluidConfig config;
+  config.tau = st_tau;
+  config.collision = model;
+  bplbm::Stopwatch clock;
+  lbm::Solver<lbm::D2Q9> fluid({nx, ny, 1}, config);
+  // Poiseuille profile u(y) = 4 u_max y (H - y) / H^2 in lattice units at cell row j.
+  auto inflow = [&](double, double j, double) -> std::array<double, 3> {
+    const double y = (j + 0.5) * dx;
+    return {units.to_lattice_velocity(4 * u_max * y * (height - y) / (height * height)), 0, 0};
+  };
+  fluid.set_face(lbm::Face::xlo, lbm::FaceSpec::inflow(inflow));
+  fluid.set_face(lbm::Face::xhi, lbm::FaceSpec::pressure(1.0));
+  fluid.set_face(lbm::Face::ylo, lbm::FaceSpec::wall());
+  fluid.set_face(lbm::Face::yhi, lbm::FaceSpec::wall());
+  fluid.initialize([&](long i, long j, long k, double& rho, std::array<double, 3>& u) {
+    rho = 1.0;
+    u = inflow(double(i), double(j), double(k));
+  });
+  lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, weighting);
+  lbm::imb::Particle disc;
+  disc.id = 1;
+  disc.centre = {cylinder_x / dx - 1.0, cylinder_y / dx - 0.5, 0};
+  disc.radius = 0.5 * cells_per_diameter;
+  imb.set_particles({disc});
+  const double u_mean = units.to_lattice_velocity(2.0 / 3.0 * u_max);
+  const double force_scale = 0.5 * u_mean * u_mean * cells_per_diameter;  // cD = 2 F / (U^2 D)
+  // Forces averaged over the channel's quarter-wave acoustic period (see the test's header).
+  const long period = std::lround(4.0 * (nx + 1) / std::sqrt(lbm::D2Q9::cs2));
+  double cd = 0;
+  long steps = 0;
+  try {
+    for (int p = 1; p <= max_periods; ++p) {
+      double force = 0;
+      for (long step = 0; step < period; ++step) {
+        fluid.step();
+        force += imb.loads()[0].force[0];
+      }
+      steps += period;
+      const double previous = cd;
+      cd = force / (period * force_scale);
+      if (p > 1 && std::fabs(cd - previous) <= steady_change * std::fabs(cd)) break;
+    }
+  } catch (const lbm::InstabilityError& e) {  // a failed setting: no error to plot
+    std::printf("schaefer_turek N=%d: %s\n", cells_per_diameter, e.what());
+    cd = std::nan("");
+  }
+  Sample s;
+  s.flow = "schaefer_turek_2d1";
+  s.collision = name(model);
+  s.precision = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
+  s.tau = st_tau;
+  s.n = cells_per_diameter;
+  s.steps = steps;
+  s.cell_updates = double(nx) * ny * double(steps);
+  s.seconds = clock.seconds();
+  s.error = std::fabs(cd - cd_reference) / cd_reference;
+  return s;
+}
+
 // The cheapest sample (least wall time) of `flow` whose error is at most `target`, or null.
 const Sample* cheapest(const std::vector<Sample>& samples, const std::string& flow, double target) {
   const Sample* best = nullptr;
@@ -175,6 +256,13 @@ int main(int argc, char** argv) {
     }
   }
 
+  // Schaefer-Turek: the `precision` column holds the IMB weighting.
+  const std::vector<int> n_cylinder =
+      options.quick ? std::vector<int>{10, 14, 20, 28} : std::vector<int>{10, 14, 20, 28, 40};
+  for (auto weighting : {lbm::imb::Weighting::fraction, lbm::imb::Weighting::noble_torczynski})
+    for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt})
+      for (int n : n_cylinder) report(schaefer_turek(n, weighting, model));
+
   std::ostringstream csv;
   csv << "flow,collision,precision,tau,n,steps,cell_updates,wall_s,mlups,l2_error\n";
   for (const Sample& s : samples) {
@@ -188,12 +276,13 @@ int main(int argc, char** argv) {
   lbm::io::write_file_atomically(path, csv.str());
   std::printf("accuracy_vs_time: %zu runs -> %s\n", samples.size(), path.c_str());
 
-  for (const char* flow : {"taylor_green_2d", "abc_3d"}) {
+  for (const char* flow : {"taylor_green_2d", "abc_3d", "schaefer_turek_2d1"}) {
     const Sample* one = cheapest(samples, flow, 0.01);
+    const bool drag = std::string(flow) == "schaefer_turek_2d1";
     bplbm::JsonLine line;
-    line.add("case", "pareto_taylor_green")
+    line.add("case", drag ? "pareto_schaefer_turek" : "pareto_taylor_green")
         .add("flow", flow)
-        .add("quantity", "wall_s_to_1pct_l2_error")
+        .add("quantity", drag ? "wall_s_to_1pct_cd_error" : "wall_s_to_1pct_l2_error")
         .add("value", one ? one->seconds : std::nan(""));
     add_cheapest(line, "1pct", one);
     add_cheapest(line, "5pct", cheapest(samples, flow, 0.05));
