@@ -75,7 +75,8 @@ struct Vortex {
 };
 
 struct Sample {
-  std::string flow, collision, precision;
+  std::string flow, collision;
+  std::string variant;  // float or double populations; B1 or B2 weighting (Schaefer-Turek)
   double tau = 0;
   int n = 0;
   long steps = 0;
@@ -83,7 +84,7 @@ struct Sample {
   std::string setting() const {
     char t[16];
     std::snprintf(t, sizeof t, "%g", tau);
-    return collision + " " + precision + " tau " + t;
+    return collision + " " + variant + " tau " + t;
   }
 };
 
@@ -105,7 +106,7 @@ Sample run(const Vortex& vortex, lbm::CollisionModel model) {
   Sample s;
   s.flow = L::D == 2 ? "taylor_green_2d" : "abc_3d";
   s.collision = name(model);
-  s.precision = sizeof(T) == 4 ? "float" : "double";
+  s.variant = sizeof(T) == 4 ? "float" : "double";
   s.tau = vortex.tau;
   s.n = n;
   s.steps = steps;
@@ -201,7 +202,7 @@ Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
   Sample s;
   s.flow = "schaefer_turek_2d1";
   s.collision = name(model);
-  s.precision = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
+  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
   s.tau = st_tau;
   s.n = cells_per_diameter;
   s.steps = steps;
@@ -236,8 +237,8 @@ int main(int argc, char** argv) {
                                              : std::vector<int>{6, 8, 12, 16, 24, 32, 48, 64};
   std::vector<Sample> samples;
   auto report = [&](const Sample& s) {
-    std::printf("%-16s %s %-6s tau %.1f N=%4d steps=%6ld  %8.4f s  %6.1f MLUPS  L2 error %.3e\n",
-                s.flow.c_str(), s.collision.c_str(), s.precision.c_str(), s.tau, s.n, s.steps,
+    std::printf("%-16s %s %-6s tau %.1f N=%4d steps=%6ld  %8.4f s  %6.1f MLUPS  error %.3e\n",
+                s.flow.c_str(), s.collision.c_str(), s.variant.c_str(), s.tau, s.n, s.steps,
                 s.seconds, s.cell_updates / s.seconds / 1e6, s.error);
     std::fflush(stdout);
     samples.push_back(s);
@@ -256,7 +257,6 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Schaefer-Turek: the `precision` column holds the IMB weighting.
   const std::vector<int> n_cylinder =
       options.quick ? std::vector<int>{10, 14, 20, 28} : std::vector<int>{10, 14, 20, 28, 40};
   for (auto weighting : {lbm::imb::Weighting::fraction, lbm::imb::Weighting::noble_torczynski})
@@ -264,11 +264,11 @@ int main(int argc, char** argv) {
       for (int n : n_cylinder) report(schaefer_turek(n, weighting, model));
 
   std::ostringstream csv;
-  csv << "flow,collision,precision,tau,n,steps,cell_updates,wall_s,mlups,l2_error\n";
+  csv << "flow,collision,variant,tau,n,steps,cell_updates,wall_s,mlups,error\n";
   for (const Sample& s : samples) {
     char row[256];
     std::snprintf(row, sizeof row, "%s,%s,%s,%g,%d,%ld,%.0f,%.6g,%.4g,%.6g\n", s.flow.c_str(),
-                  s.collision.c_str(), s.precision.c_str(), s.tau, s.n, s.steps, s.cell_updates,
+                  s.collision.c_str(), s.variant.c_str(), s.tau, s.n, s.steps, s.cell_updates,
                   s.seconds, s.cell_updates / s.seconds / 1e6, s.error);
     csv << row;
   }

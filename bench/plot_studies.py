@@ -15,7 +15,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-FLOW_TITLES = {"taylor_green_2d": "Taylor-Green 2D (D2Q9)", "abc_3d": "ABC flow 3D (D3Q19)"}
+FLOW_TITLES = {"taylor_green_2d": "Taylor-Green 2D (D2Q9)", "abc_3d": "ABC flow 3D (D3Q19)",
+               "schaefer_turek_2d1": "Schaefer-Turek 2D-1 (D2Q9, IMB; B1/B2 weighting)"}
+ERROR_LABELS = {"schaefer_turek_2d1": "relative cD error (steady state)"}
 TARGETS = (0.01, 0.05)
 
 
@@ -25,31 +27,32 @@ def read(path):
 
 
 def setting(row):
-    return f"{row['collision']} {row['precision']} tau {row['tau']}"
+    return f"{row['collision']} {row['variant']} tau {row['tau']}"
 
 
 def pareto_front(rows):
     """Runs no other run beats in both wall time and error, by increasing wall time."""
     front, best = [], float("inf")
-    for r in sorted(rows, key=lambda r: (float(r["wall_s"]), float(r["l2_error"]))):
-        if float(r["l2_error"]) < best:
+    rows = [r for r in rows if r["error"] != "nan"]  # runs the guard stopped
+    for r in sorted(rows, key=lambda r: (float(r["wall_s"]), float(r["error"]))):
+        if float(r["error"]) < best:
             front.append(r)
-            best = float(r["l2_error"])
+            best = float(r["error"])
     return front
 
 
 def cheapest(rows, target):
-    hits = [r for r in rows if float(r["l2_error"]) <= target]
+    hits = [r for r in rows if float(r["error"]) <= target]  # nan: never
     return min(hits, key=lambda r: float(r["wall_s"])) if hits else None
 
 
 def accuracy(out):
     rows = read(f"{out}/accuracy_vs_time.csv")
     flows = [f for f in FLOW_TITLES if any(r["flow"] == f for r in rows)]
-    fig, axes = plt.subplots(1, len(flows), figsize=(6.4 * len(flows), 5), squeeze=False)
-    md = ["| flow | target L2 error | cheapest setting | N | steps | wall s | error |",
+    fig, axes = plt.subplots(1, len(flows), figsize=(5.6 * len(flows), 4.6), squeeze=False)
+    md = ["| flow | target error | cheapest setting | N | steps | wall s | error |",
           "|---|---|---|---|---|---|---|"]
-    front_md = ["| flow | setting | N | wall s | MLUPS | L2 error |", "|---|---|---|---|---|---|"]
+    front_md = ["| flow | setting | N | wall s | MLUPS | error |", "|---|---|---|---|---|---|"]
     for ax, flow in zip(axes[0], flows):
         flow_rows = [r for r in rows if r["flow"] == flow]
         curves = defaultdict(list)
@@ -57,24 +60,24 @@ def accuracy(out):
             curves[setting(r)].append(r)
         for name, curve in sorted(curves.items()):
             curve.sort(key=lambda r: int(r["n"]))
-            style = "--" if "float" in name else "-"
-            ax.loglog([float(r["wall_s"]) for r in curve], [float(r["l2_error"]) for r in curve],
+            style = "--" if "float" in name or "B1" in name else "-"
+            ax.loglog([float(r["wall_s"]) for r in curve], [float(r["error"]) for r in curve],
                       style, marker="o", markersize=3, label=name)
         front = pareto_front(flow_rows)
-        ax.loglog([float(r["wall_s"]) for r in front], [float(r["l2_error"]) for r in front],
+        ax.loglog([float(r["wall_s"]) for r in front], [float(r["error"]) for r in front],
                   "k-", drawstyle="steps-post", linewidth=2.5, alpha=0.35, label="Pareto front")
         for target in TARGETS:
             ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
             best = cheapest(flow_rows, target)
             md.append(f"| {flow} | {target:.0%} | " + (
                 f"{setting(best)} | {best['n']} | {best['steps']} | {float(best['wall_s']):.3g} "
-                f"| {float(best['l2_error']):.3g} |" if best else "none reached | | | | |"))
+                f"| {float(best['error']):.3g} |" if best else "none reached | | | | |"))
         for r in front:
             front_md.append(f"| {flow} | {setting(r)} | {r['n']} | {float(r['wall_s']):.3g} | "
-                            f"{float(r['mlups']):.0f} | {float(r['l2_error']):.3g} |")
+                            f"{float(r['mlups']):.0f} | {float(r['error']):.3g} |")
         ax.set_title(FLOW_TITLES[flow])
-        ax.set_xlabel("wall time of the steps [s] (one thread)")
-        ax.set_ylabel("relative L2 velocity error at half decay")
+        ax.set_xlabel("wall time of the run [s] (one thread)")
+        ax.set_ylabel(ERROR_LABELS.get(flow, "relative L2 velocity error at half decay"))
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
