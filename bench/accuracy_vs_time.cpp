@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
   }
 
   const std::vector<int> n_cylinder =
-      options.quick ? std::vector<int>{10, 14, 20, 28} : std::vector<int>{10, 14, 20, 28, 40};
+      options.quick ? std::vector<int>{10, 14, 20, 28} : std::vector<int>{10, 14, 20, 28, 40, 56};
   for (auto weighting : {lbm::imb::Weighting::fraction, lbm::imb::Weighting::noble_torczynski})
     for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt})
       for (int n : n_cylinder) report(schaefer_turek(n, weighting, model));

@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 FLOW_TITLES = {"taylor_green_2d": "Taylor-Green 2D (D2Q9)", "abc_3d": "ABC flow 3D (D3Q19)",
                "schaefer_turek_2d1": "Schaefer-Turek 2D-1 (D2Q9, IMB; B1/B2 weighting)"}
 ERROR_LABELS = {"schaefer_turek_2d1": "relative cD error (steady state)"}
+TIME_LABELS = {"schaefer_turek_2d1": "wall time of the run [s] (one thread)"}
 TARGETS = (0.01, 0.05)
 
 
@@ -76,7 +77,7 @@ def accuracy(out):
             front_md.append(f"| {flow} | {setting(r)} | {r['n']} | {float(r['wall_s']):.3g} | "
                             f"{float(r['mlups']):.0f} | {float(r['error']):.3g} |")
         ax.set_title(FLOW_TITLES[flow])
-        ax.set_xlabel("wall time of the run [s] (one thread)")
+        ax.set_xlabel(TIME_LABELS.get(flow, "wall time of the steps [s] (best of <= 5, one thread)"))
         ax.set_ylabel(ERROR_LABELS.get(flow, "relative L2 velocity error at half decay"))
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=7)
