@@ -7,6 +7,7 @@
 Needs python3-matplotlib (scripts/install_deps.sh).
 """
 import csv
+import os
 import sys
 from collections import defaultdict
 
@@ -19,7 +20,22 @@ FLOW_TITLES = {"taylor_green_2d": "Taylor-Green 2D (D2Q9)", "abc_3d": "ABC flow 
                "schaefer_turek_2d1": "Schaefer-Turek 2D-1 (D2Q9, IMB; B1/B2 weighting)"}
 ERROR_LABELS = {"schaefer_turek_2d1": "relative cD error (steady state)"}
 TIME_LABELS = {"schaefer_turek_2d1": "wall time of the run [s] (one thread)"}
+STEPS_TIME_LABEL = "wall time of the steps [s] (best of <= 5, one thread)"
 TARGETS = (0.01, 0.05)
+
+
+def write_whole(path, write):
+    """Writes a file whole or not at all: `write(tmp_path)` then a rename."""
+    tmp = f"{path}.tmp"
+    write(tmp)
+    os.replace(tmp, path)
+
+
+def write_text(path, text):
+    def write(tmp):
+        with open(tmp, "w") as f:
+            f.write(text)
+    write_whole(path, write)
 
 
 def read(path):
@@ -77,14 +93,14 @@ def accuracy(out):
             front_md.append(f"| {flow} | {setting(r)} | {r['n']} | {float(r['wall_s']):.3g} | "
                             f"{float(r['mlups']):.0f} | {float(r['error']):.3g} |")
         ax.set_title(FLOW_TITLES[flow])
-        ax.set_xlabel(TIME_LABELS.get(flow, "wall time of the steps [s] (best of <= 5, one thread)"))
+        ax.set_xlabel(TIME_LABELS.get(flow, STEPS_TIME_LABEL))
         ax.set_ylabel(ERROR_LABELS.get(flow, "relative L2 velocity error at half decay"))
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(f"{out}/accuracy_vs_time.png", dpi=80)
-    with open(f"{out}/accuracy_vs_time.md", "w") as f:
-        f.write("\n".join(md) + "\n\nPareto front:\n\n" + "\n".join(front_md) + "\n")
+    write_whole(f"{out}/accuracy_vs_time.png", lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
+    write_text(f"{out}/accuracy_vs_time.md",
+               "\n".join(md) + "\n\nPareto front:\n\n" + "\n".join(front_md) + "\n")
     print(f"plot_studies: {out}/accuracy_vs_time.png, {out}/accuracy_vs_time.md")
 
 
@@ -93,8 +109,9 @@ def stability(out):
     edges = read(f"{out}/stability.csv")
     models = list(dict.fromkeys(r["model"] for r in runs))
     fig, axes = plt.subplots(1, 2, figsize=(13, 0.5 * len(models) + 2.5))
-    for ax, sweep, x_key, label in ((axes[0], "reynolds", "reynolds", "Reynolds number (lid Ma 0.17)"),
-                                    (axes[1], "mach", "lid_mach", "lid Mach number")):
+    sweeps = ((axes[0], "reynolds", "reynolds", "Reynolds number (lid Ma 0.17)"),
+              (axes[1], "mach", "lid_mach", "lid Mach number"))
+    for ax, sweep, x_key, label in sweeps:
         for y, model in enumerate(models):
             points = [r for r in runs if r["sweep"] == sweep and r["model"] == model]
             for stable, marker, color in (("1", "o", "tab:green"), ("0", "x", "tab:red")):
@@ -110,10 +127,10 @@ def stability(out):
     axes[0].set_title(f"cavity {n}^2, {steps} steps: stable (o) / guard tripped (x)")
     axes[1].set_title(f"cavity {n}^2, Re {float(re_fixed):.0f}, {steps} steps")
     fig.tight_layout()
-    fig.savefig(f"{out}/stability.png", dpi=80)
+    write_whole(f"{out}/stability.png", lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
 
-    md = ["| model | largest stable Re | tau there | first failing Re | failing step | limit crossed "
-          "| largest stable lid Ma | first failing lid Ma | limit crossed |",
+    md = ["| model | largest stable Re | tau there | first failing Re | failing step "
+          "| limit crossed | largest stable lid Ma | first failing lid Ma | limit crossed |",
           "|---|---|---|---|---|---|---|---|---|"]
     by = {(e["sweep"], e["model"]): e for e in edges}
 
@@ -130,8 +147,7 @@ def stability(out):
         step = re_e["failing_step"] if re_e["bracketed"] == "1" else ""
         md.append(f"| {model} | {re_stable} | {tau} | {re_fail} | {step} | {re_limit} | "
                   f"{ma_stable} | {ma_fail} | {ma_limit} |")
-    with open(f"{out}/stability.md", "w") as f:
-        f.write("\n".join(md) + "\n")
+    write_text(f"{out}/stability.md", "\n".join(md) + "\n")
     print(f"plot_studies: {out}/stability.png, {out}/stability.md")
 
 
