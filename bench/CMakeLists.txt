@@ -13,6 +13,11 @@ if(BPLBM_WITH_MPI)
   target_link_libraries(cavity3d PRIVATE lbm bplbm_flags)
 endif()
 
+# What a feature that is off costs (skip_features_<lattice>): build/bench/skip_features [--quick]
+add_executable(skip_features skip_features.cpp)
+target_include_directories(skip_features PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_link_libraries(skip_features PRIVATE lbm bplbm_flags)
+
 # Studies (BENCHMARKS.md, "Run time against error" and "Stability envelope"): run through
 # bench/accuracy_vs_time.sh and bench/stability.sh [--quick] [--out DIR], which also plot.
 foreach(study accuracy_vs_time stability)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <string>
 
 #include "atom.h"
@@ -12,6 +13,7 @@
 #include "error.h"
 #include "force.h"
 #include "modify.h"
+#include "style_args.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -24,57 +26,30 @@ FixBpmBond::FixBpmBond(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) 
   if (atom->map_style == 0)
     error->all(FLERR, "Fix bpm/bond requires 'atom_modify map array' (bond partners by ID)");
 
-  for (int iarg = 3; iarg < narg;) {
-    if (strcmp(arg[iarg], "create") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal fix bpm/bond command: create needs setup|step N|none");
-      int next = iarg + 1;
-      if (strcmp(arg[next], "at") == 0) ++next;  // "create at setup" reads as in the issue
-      if (next >= narg)
-        error->all(FLERR, "Illegal fix bpm/bond command: create needs setup|step N|none");
-      if (strcmp(arg[next], "setup") == 0) {
-        creation_ = Creation::setup;
-        iarg = next + 1;
-      } else if (strcmp(arg[next], "step") == 0) {
-        if (next + 1 >= narg)
-          error->all(FLERR, "Illegal fix bpm/bond command: create step needs N");
-        creation_ = Creation::step;
-        creation_step_ = force->inumeric(FLERR, arg[next + 1]);
-        if (creation_step_ < 0)
-          error->all(FLERR, "Illegal fix bpm/bond command: create step N needs N >= 0");
-        iarg = next + 2;
-      } else if (strcmp(arg[next], "none") == 0) {
-        creation_ = Creation::none;
-        iarg = next + 1;
-      } else {
-        error->all(FLERR, "Illegal fix bpm/bond command: create must be setup, step N or none");
-      }
-    } else if (strcmp(arg[iarg], "tolerance") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal fix bpm/bond command: tolerance needs a value");
-      tolerance_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (tolerance_ < 0.0)
-        error->all(
-            FLERR,
-            "Illegal fix bpm/bond command: tolerance must be >= 0 (a fraction of the mean radius)");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "vtk") == 0) {
-      if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix bpm/bond command: vtk needs N file");
-      vtk_every_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (vtk_every_ <= 0) error->all(FLERR, "Illegal fix bpm/bond command: vtk N needs N > 0");
-      vtk_file_ = arg[iarg + 2];
-      iarg += 3;
-      if (iarg + 1 < narg && strcmp(arg[iarg], "intact") == 0) {
-        vtk_intact_file_ = arg[iarg + 1];
-        iarg += 2;
+  bplbm::StyleArgs args(lmp, "fix bpm/bond", narg, arg, 3);
+  while (!args.done()) {
+    const char* key = args.word("keyword");
+    if (!strcmp(key, "create")) {
+      args.accept("at");  // "create at setup" reads as English
+      creation_ = args.choice<Creation>(
+          "create",
+          {{"setup", Creation::setup}, {"step", Creation::step}, {"none", Creation::none}});
+      if (creation_ == Creation::step) creation_step_ = args.integer_at_least("create step N", 0);
+    } else if (!strcmp(key, "tolerance")) {
+      tolerance_ = args.at_least("tolerance (a fraction of the mean radius)", 0);
+    } else if (!strcmp(key, "vtk")) {
+      vtk_every_ = args.integer_at_least("vtk N", 1);
+      crack_series_ = std::make_unique<bplbm::bpm::PvdSeries>(args.word("vtk file"));
+      for (;;) {  // optional: intact FILE2, grains FILE3
+        if (args.accept("intact"))
+          bond_series_ = std::make_unique<bplbm::bpm::PvdSeries>(args.word("vtk intact file"));
+        else if (args.accept("grains"))
+          grain_series_ = std::make_unique<bplbm::bpm::PvdSeries>(args.word("vtk grains file"));
+        else
+          break;
       }
     } else {
-      char msg[256];
-      snprintf(
-          msg, sizeof msg,
-          "Illegal fix bpm/bond command: unknown keyword '%s' (allowed: create, tolerance, vtk)",
-          arg[iarg]);
-      error->all(FLERR, msg);
+      args.fail("unknown keyword '%s' (allowed: create, tolerance, vtk)", key);
     }
   }
 
@@ -161,196 +136,94 @@ bool FixBpmBond::bonding_due() const {
   return false;
 }
 
-void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double x[3]) {
+void FixBpmBond::record_break(int tag_a, int tag_b, PairState mode, const double x[3],
+                              const double normal[3], double width) {
   if (mode == PairState::broken_tension)
     broken_tension_ += 1.0;
   else
     broken_shear_ += 1.0;
-  if (vtk_every_ > 0)
-    broken_new_.push_back({std::min(tag_a, tag_b),
-                           std::max(tag_a, tag_b),
-                           static_cast<int>(mode),
-                           update->ntimestep,
-                           update->get_cur_time(),
-                           {x[0], x[1], x[2]}});
+  broken_new_.push_back({std::min(tag_a, tag_b),
+                         std::max(tag_a, tag_b),
+                         static_cast<int>(mode),
+                         static_cast<long>(update->ntimestep),
+                         update->get_cur_time(),
+                         {x[0], x[1], x[2]},
+                         {normal[0], normal[1], normal[2]},
+                         width});
 }
 
 void FixBpmBond::remove_unseen(long stamp, long stamped) {
-  const int nlocal = atom->nlocal;
-  long held = 0;
-  for (int i = 0; i < nlocal; ++i) held += counts_[i];
-  if (held == stamped) return;  // every record was seen
-  for (int i = 0; i < nlocal; ++i) {
-    for (int k = 0; k < counts_[i];) {
-      const Record& r = record(i, k);
-      if (r.stamp == stamp) {
-        ++k;
-        continue;
-      }
-      if (r.history.state == PairState::bonded) {
-        // The map may keep a stale entry for a deleted atom: check the tag it points to.
-        const int id = partner(i, k);
-        const int m = atom->map(id);
-        if (m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == id) {
-          char msg[320];
-          snprintf(msg, sizeof msg,
-                   "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list: "
-                   "increase the neighbor skin above the largest bond stretch, and keep atom "
-                   "IDs (delete_atoms ... compress no)",
-                   atom->tag[i], id);
-          error->one(FLERR, msg);
-        }
-        dropped_ += 1.0;  // the partner was deleted: only this atom's copy of the bond is left
-      }
-      remove(i, k);
+  bonds_.remove_unseen(atom->nlocal, stamp, stamped, [&](int i, int id) {
+    if (local_index(id) >= 0) {
+      char msg[320];
+      snprintf(msg, sizeof msg,
+               "Fix bpm/bond: the bond between atoms %d and %d left the neighbor list: "
+               "increase the neighbor skin above the largest bond stretch, and keep atom "
+               "IDs (delete_atoms ... compress no)",
+               atom->tag[i], id);
+      error->one(FLERR, msg);
     }
-  }
+    dropped_ += 1.0;  // the partner was deleted: only this atom's copy of the bond is left
+  });
 }
 
 int FixBpmBond::intact_bonds(int i) {
   int n = 0;
-  for (int k = 0; k < counts_[i]; ++k)
+  for (int k = 0; k < bonds_.count(i); ++k)
     if (current(i, k).history.state == PairState::bonded) ++n;
   return n;
 }
 
-// The up-to-date record of atom i's k-th pair: that of the partner where the partner is owned
-// here too and has the lower local index (see Record), else i's own.
-const FixBpmBond::Record& FixBpmBond::current(int i, int k) {
-  const int id = partner(i, k);
+// The map may keep a stale entry for a deleted atom: check the tag it points to.
+int FixBpmBond::local_index(int id) const {
   const int m = atom->map(id);
-  if (m >= 0 && m < i && atom->tag[m] == id)
-    if (const Record* lower = find(m, atom->tag[i])) return *lower;
-  return record(i, k);
+  return m >= 0 && m < atom->nlocal + atom->nghost && atom->tag[m] == id ? m : -1;
+}
+
+const bplbm::bpm::BondStore::Record& FixBpmBond::current(int i, int k) {
+  return bonds_.current(i, k, atom->tag[i], [this](int id) { return local_index(id); });
 }
 
 void FixBpmBond::sync_copies() {
-  for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < counts_[i]; ++k) {
-      const Record& r = current(i, k);
-      if (&r != &record(i, k)) record(i, k).history = r.history;
-    }
+  bonds_.sync_copies(atom->nlocal, atom->tag, [this](int id) { return local_index(id); });
 }
 
 void FixBpmBond::global_counts(double counts[4]) {
   double local[4] = {0.0, broken_tension_, broken_shear_, dropped_};
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < counts_[i]; ++k)
-      if (tag[i] < partner(i, k) && current(i, k).history.state == PairState::bonded)
+    for (int k = 0; k < bonds_.count(i); ++k)
+      if (tag[i] < bonds_.partner(i, k) && current(i, k).history.state == PairState::bonded)
         local[0] += 1.0;
   MPI_Allreduce(local, counts, 4, MPI_DOUBLE, MPI_SUM, world);
 }
 
 // ---------------------------------------------------------------- per-atom storage callbacks
 
-void FixBpmBond::add(int i, int id) {
-  if (counts_[i] == capacity_) set_capacity(2 * capacity_);
-  const int k = counts_[i]++;
-  partner(i, k) = id;
-  record(i, k) = Record{};
-}
-
-void FixBpmBond::drop(int i, int id) {
-  for (int k = 0; k < counts_[i]; ++k)
-    if (partner(i, k) == id) return remove(i, k);
-}
-
-void FixBpmBond::remove(int i, int k) {
-  ++layout_;
-  const int last = --counts_[i];
-  partner(i, k) = partner(i, last);
-  record(i, k) = record(i, last);
-}
-
-// Re-lays the slots out for a new number of records per atom.
-void FixBpmBond::set_capacity(int capacity) {
-  std::vector<int> partners(static_cast<std::size_t>(nmax_) * capacity);
-  std::vector<Record> records(static_cast<std::size_t>(nmax_) * capacity);
-  for (int i = 0; i < nmax_; ++i)
-    for (int k = 0; k < counts_[i]; ++k) {
-      partners[static_cast<std::size_t>(i) * capacity + k] = partner(i, k);
-      records[static_cast<std::size_t>(i) * capacity + k] = record(i, k);
-    }
-  capacity_ = capacity;
-  ++layout_;
-  partners_.swap(partners);
-  records_.swap(records);
-}
-
 void FixBpmBond::grow_arrays(int nmax) {
-  ++layout_;
-  nmax_ = nmax;
-  counts_.resize(nmax, 0);
-  partners_.resize(static_cast<std::size_t>(nmax) * capacity_);
-  records_.resize(static_cast<std::size_t>(nmax) * capacity_);
+  bonds_.grow(nmax);
 }
 
 void FixBpmBond::copy_arrays(int i, int j, int /*delflag*/) {
-  ++layout_;
-  counts_[j] = counts_[i];
-  for (int k = 0; k < counts_[i]; ++k) {
-    partner(j, k) = partner(i, k);
-    record(j, k) = record(i, k);
-  }
+  bonds_.copy(i, j);
 }
 
 void FixBpmBond::set_arrays(int i) {
-  ++layout_;
-  counts_[i] = 0;
-}
-
-void FixBpmBond::pack_record(int id, const Record& r, double* buf) const {
-  const auto& h = r.history;
-  buf[0] = id;
-  buf[1] = static_cast<int>(h.state);
-  buf[2] = h.overlap0;
-  buf[3] = h.shear[0];
-  buf[4] = h.shear[1];
-  buf[5] = h.shear[2];
-  buf[6] = h.strength_n;
-  buf[7] = h.strength_s;
-}
-
-int FixBpmBond::unpack_record(const double* buf, Record& r) const {
-  auto& h = r.history;
-  h.state = static_cast<PairState>(static_cast<int>(buf[1]));
-  h.overlap0 = buf[2];
-  h.shear[0] = buf[3];
-  h.shear[1] = buf[4];
-  h.shear[2] = buf[5];
-  h.strength_n = buf[6];
-  h.strength_s = buf[7];
-  r.stamp = -1;
-  return static_cast<int>(buf[0]);
+  bonds_.clear(i);
 }
 
 int FixBpmBond::pack_exchange(int i, double* buf) {
-  buf[0] = counts_[i];
-  int m = 1;
-  for (int k = 0; k < counts_[i]; ++k, m += kValuesPerRecord)
-    pack_record(partner(i, k), record(i, k), &buf[m]);
-  return m;
+  return bonds_.pack(i, buf);
 }
 
 int FixBpmBond::unpack_exchange(int nlocal, double* buf) {
-  const int n = static_cast<int>(buf[0]);
-  if (n > capacity_) set_capacity(std::max(n, 2 * capacity_));
-  ++layout_;
-  counts_[nlocal] = n;
-  int m = 1;
-  for (int k = 0; k < n; ++k, m += kValuesPerRecord)
-    partner(nlocal, k) = unpack_record(&buf[m], record(nlocal, k));
-  return m;
+  return bonds_.unpack(nlocal, buf);
 }
 
 // Exchange buffers are sized per atom from comm->maxexchange_fix: keep it above the longest
 // record list, which grows with the data (no fixed number of bonds per atom).
 void FixBpmBond::update_exchange_size() {
-  int longest = 0;
-  for (int i = 0; i < atom->nlocal; ++i) longest = std::max(longest, counts_[i]);
-  const int needed = 1 + kValuesPerRecord * longest;
-  comm->maxexchange_fix = std::max(comm->maxexchange_fix, needed);
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, bonds_.longest_packed_size(atom->nlocal));
 }
 
 // Atoms migrate after pre_exchange: their records go with them up to date.
@@ -365,12 +238,10 @@ void FixBpmBond::pre_exchange() {
 }
 
 // Restart files may be written mid-run, between syncs: the up-to-date records are written.
+// buf[0] is the number of values this fix stores for the atom, itself included.
 int FixBpmBond::pack_restart(int i, double* buf) {
-  // buf[0] is the number of values this fix stores for the atom, itself included.
-  buf[1] = counts_[i];
-  int m = 2;
-  for (int k = 0; k < counts_[i]; ++k, m += kValuesPerRecord)
-    pack_record(partner(i, k), current(i, k), &buf[m]);
+  const int m = 1 + bonds_.pack(
+                        i, buf + 1, [&](int k) -> const auto& { return current(i, k); });
   buf[0] = m;
   return m;
 }
@@ -379,11 +250,11 @@ void FixBpmBond::unpack_restart(int nlocal, int nth) {
   double** extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
-  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+  bonds_.unpack(nlocal, &extra[nlocal][m + 1]);
 }
 
 int FixBpmBond::size_restart(int i) {
-  return 2 + kValuesPerRecord * counts_[i];
+  return 1 + bonds_.packed_size(i);
 }
 
 int FixBpmBond::maxsize_restart() {
@@ -395,28 +266,13 @@ int FixBpmBond::maxsize_restart() {
 }
 
 double FixBpmBond::memory_usage() {
-  return counts_.capacity() * sizeof(int) + partners_.capacity() * sizeof(int) +
-         records_.capacity() * sizeof(Record);
+  return static_cast<double>(bonds_.memory_usage());
 }
 
 // ---------------------------------------------------------------- global state, restart
 
-namespace {
-
-constexpr int kValuesPerBreak = 8;
-
-void pack_break(const FixBpmBond::BrokenBond& b, std::vector<double>& out) {
-  const double values[kValuesPerBreak] = {double(b.tag_a), double(b.tag_b), double(b.mode),
-                                          double(b.step),  b.time,          b.x[0],
-                                          b.x[1],          b.x[2]};
-  out.insert(out.end(), values, values + kValuesPerBreak);
-}
-
-FixBpmBond::BrokenBond unpack_break(const double* v) {
-  return {int(v[0]), int(v[1]), int(v[2]), bigint(v[3]), v[4], {v[5], v[6], v[7]}};
-}
-
-}  // namespace
+using bplbm::bpm::Break;
+using bplbm::bpm::kValuesPerBreak;
 
 // Concatenates every rank's values on rank 0 (in rank order); other ranks get nothing.
 std::vector<double> FixBpmBond::gather_to_root(const std::vector<double>& mine) {
@@ -438,35 +294,41 @@ std::vector<double> FixBpmBond::gather_to_root(const std::vector<double>& mine) 
 void FixBpmBond::gather_broken() {
   std::vector<double> mine;
   mine.reserve(broken_new_.size() * kValuesPerBreak);
-  for (const BrokenBond& b : broken_new_) pack_break(b, mine);
+  for (const Break& b : broken_new_) bplbm::bpm::pack_break(b, mine);
   broken_new_.clear();
   const std::vector<double> all = gather_to_root(mine);
   if (comm->me != 0) return;
   for (std::size_t k = 0; k < all.size(); k += kValuesPerBreak)
-    broken_all_.push_back(unpack_break(&all[k]));
-  // The same order on any number of ranks: by step, then by atom IDs.
-  std::sort(broken_all_.begin(), broken_all_.end(), [](const BrokenBond& a, const BrokenBond& b) {
-    if (a.step != b.step) return a.step < b.step;
-    if (a.tag_a != b.tag_a) return a.tag_a < b.tag_a;
-    return a.tag_b < b.tag_b;
-  });
+    broken_all_.push_back(bplbm::bpm::unpack_break(&all[k]));
+  bplbm::bpm::sort_breaks(broken_all_);
 }
 
+const std::vector<Break>& FixBpmBond::gathered_breaks() {
+  gather_broken();
+  return broken_all_;
+}
+
+// Global restart data: -kValuesPerBreak (marks this layout), whether bonds were made, the
+// tension/shear/drop totals, the number of breaks and the break log. Files written before the
+// log kept normals and widths start with bonds_made (0 or 1) and have 8 values per break.
 void FixBpmBond::write_restart(FILE* fp) {
   double counts[4];
   global_counts(counts);
   gather_broken();
   if (comm->me != 0) return;
-  std::vector<double> list = {double(bonds_made_), counts[1], counts[2], counts[3],
-                              double(broken_all_.size())};
-  for (const BrokenBond& b : broken_all_) pack_break(b, list);
+  std::vector<double> list = {
+      -double(kValuesPerBreak),  double(bonds_made_), counts[1], counts[2], counts[3],
+      double(broken_all_.size())};
+  for (const Break& b : broken_all_) bplbm::bpm::pack_break(b, list);
   const int bytes = static_cast<int>(list.size() * sizeof(double));  // Modify reads bytes
   fwrite(&bytes, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
 }
 
 void FixBpmBond::restart(char* buf) {
-  const double* list = reinterpret_cast<double*>(buf);
+  const double* all = reinterpret_cast<double*>(buf);
+  const bool old_layout = all[0] >= 0.0;
+  const double* list = old_layout ? all : all + 1;
   bonds_made_ = static_cast<int>(list[0]);
   // The totals go to rank 0; global_counts() sums over ranks.
   broken_tension_ = comm->me == 0 ? list[1] : 0.0;
@@ -475,14 +337,32 @@ void FixBpmBond::restart(char* buf) {
   broken_all_.clear();
   if (comm->me != 0) return;
   const int n = static_cast<int>(list[4]);
-  for (int k = 0; k < n; ++k) broken_all_.push_back(unpack_break(&list[5 + k * kValuesPerBreak]));
+  const double* log = list + 5;
+  for (int k = 0; k < n; ++k) {
+    if (!old_layout) {
+      broken_all_.push_back(bplbm::bpm::unpack_break(log + k * kValuesPerBreak));
+      continue;
+    }
+    const double* v = log + 8 * k;  // IDs, mode, step, time, contact point
+    broken_all_.push_back(
+        {int(v[0]), int(v[1]), int(v[2]), long(v[3]), v[4], {v[5], v[6], v[7]}, {0, 0, 0}, 0.0});
+  }
+  if (old_layout && n > 0) {
+    char msg[200];
+    snprintf(msg, sizeof msg,
+             "Fix bpm/bond: the restart file's %d broken bonds have no contact normal and width "
+             "(written by an older bplbm): they count with width 0 in compute bpm/cracks",
+             n);
+    error->warning(FLERR, msg);
+  }
 }
 
-// ---------------------------------------------------------------- VTK output of the bonds
+// ---------------------------------------------------------------- VTK output
 
 void FixBpmBond::end_of_step() {
-  write_vtk();
-  if (!vtk_intact_file_.empty()) write_intact_vtk();
+  write_cracks();
+  if (bond_series_) write_intact_bonds();
+  if (grain_series_) write_grains();
 }
 
 void FixBpmBond::post_run() {
@@ -499,111 +379,82 @@ void FixBpmBond::post_run() {
   }
 }
 
-// Broken bonds as VTK XML PolyData (points at the contact point, with mode 2 = tension,
-// 3 = shear, the step and time of the break and the two atom IDs).
-void FixBpmBond::write_vtk() {
-  gather_broken();
-  if (comm->me != 0) return;
-  FILE* fp = open_output(vtk_file_);
-  const std::size_t n = broken_all_.size();
-  fprintf(fp,
-          "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
-          "byte_order=\"LittleEndian\">\n<PolyData>\n"
-          "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"%zu\" NumberOfLines=\"0\" "
-          "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-          n, n);
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%.9g %.9g %.9g\n", b.x[0], b.x[1], b.x[2]);
-  fprintf(fp, "</DataArray>\n</Points>\n<PointData Scalars=\"mode\">\n");
-  fprintf(fp, "<DataArray type=\"Int32\" Name=\"mode\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.mode);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"step\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, BIGINT_FORMAT "\n", b.step);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Float64\" Name=\"time\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%.9g\n", b.time);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_a\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.tag_a);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int32\" Name=\"id_b\" format=\"ascii\">\n");
-  for (const BrokenBond& b : broken_all_) fprintf(fp, "%d\n", b.tag_b);
-  fprintf(fp, "</DataArray>\n</PointData>\n<Verts>\n");
-  fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", k + 1);
-  fprintf(fp, "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n");
-  close_output(fp, vtk_file_);
+// Rank 0 writes the step's file of a series and its .pvd.
+void FixBpmBond::write_step(bplbm::bpm::PvdSeries& series, const std::string& bytes) {
+  try {
+    series.write(static_cast<long>(update->ntimestep), update->get_cur_time(), bytes);
+  } catch (const std::exception& e) {
+    const std::string msg = std::string("Fix bpm/bond: vtk output ") + series.base() + ": " +
+                            e.what() + " (does the directory exist?)";
+    error->one(FLERR, msg.c_str());
+  }
 }
 
-// Intact bonds as VTK XML PolyData lines between the two atom centres (nearest images), with
-// cell data id_a, id_b; sorted by atom IDs. Each bond is written by the owner of its lower ID.
-void FixBpmBond::write_intact_vtk() {
+// Every break so far as a segment across the broken contact (bpm_vtk.h).
+void FixBpmBond::write_cracks() {
+  gather_broken();
+  if (comm->me != 0) return;
+  write_step(*crack_series_, bplbm::bpm::crack_polydata(broken_all_, domain->dimension));
+}
+
+// Intact bonds as lines between the two atom centres (nearest images), sorted by atom IDs. Each
+// bond is written by the owner of its lower ID.
+void FixBpmBond::write_intact_bonds() {
+  constexpr int kValues = 8;  // id_a, id_b, x_a, x_b
   std::vector<double> mine;
   double** x = atom->x;
   const int* tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i)
-    for (int k = 0; k < counts_[i]; ++k) {
-      if (tag[i] > partner(i, k) || current(i, k).history.state != PairState::bonded) continue;
-      int j = atom->map(partner(i, k));
+    for (int k = 0; k < bonds_.count(i); ++k) {
+      const int id = bonds_.partner(i, k);
+      if (tag[i] > id || current(i, k).history.state != PairState::bonded) continue;
+      int j = atom->map(id);
       if (j < 0) continue;
       j = domain->closest_image(i, j);
-      const double values[8] = {
-          double(tag[i]), double(partner(i, k)), x[i][0], x[i][1], x[i][2], x[j][0], x[j][1],
-          x[j][2]};
-      mine.insert(mine.end(), values, values + 8);
+      const double values[kValues] = {double(tag[i]), double(id), x[i][0], x[i][1],
+                                      x[i][2],        x[j][0],    x[j][1], x[j][2]};
+      mine.insert(mine.end(), values, values + kValues);
     }
   const std::vector<double> all = gather_to_root(mine);
   if (comm->me != 0) return;
-  const std::size_t n = all.size() / 8;
-  std::vector<std::size_t> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (all[8 * a] != all[8 * b]) return all[8 * a] < all[8 * b];
-    return all[8 * a + 1] < all[8 * b + 1];
+  std::vector<bplbm::bpm::BondLine> lines(all.size() / kValues);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const double* v = &all[kValues * k];
+    lines[k] = {int(v[0]), int(v[1]), {v[2], v[3], v[4]}, {v[5], v[6], v[7]}};
+  }
+  std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) {
+    return a.tag_a != b.tag_a ? a.tag_a < b.tag_a : a.tag_b < b.tag_b;
   });
-  FILE* fp = open_output(vtk_intact_file_);
-  fprintf(fp,
-          "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
-          "byte_order=\"LittleEndian\">\n<PolyData>\n"
-          "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"0\" NumberOfLines=\"%zu\" "
-          "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-          2 * n, n);
-  for (std::size_t k : order) {
-    const double* v = &all[8 * k];
-    fprintf(fp, "%.9g %.9g %.9g\n%.9g %.9g %.9g\n", v[2], v[3], v[4], v[5], v[6], v[7]);
-  }
-  fprintf(fp, "</DataArray>\n</Points>\n<CellData>\n");
-  for (int c = 0; c < 2; ++c) {
-    fprintf(fp, "<DataArray type=\"Int32\" Name=\"%s\" format=\"ascii\">\n",
-            c == 0 ? "id_a" : "id_b");
-    for (std::size_t k : order) fprintf(fp, "%d\n", static_cast<int>(all[8 * k + c]));
-    fprintf(fp, "</DataArray>\n");
-  }
-  fprintf(fp, "</CellData>\n<Lines>\n");
-  fprintf(fp, "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu %zu\n", 2 * k, 2 * k + 1);
-  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (std::size_t k = 0; k < n; ++k) fprintf(fp, "%zu\n", 2 * (k + 1));
-  fprintf(fp, "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n");
-  close_output(fp, vtk_intact_file_);
+  write_step(*bond_series_, bplbm::bpm::bond_polydata(lines));
 }
 
-// Output files are written to path.tmp and renamed to path when complete, so a reader sees the
-// whole file or the previous one.
-FILE* FixBpmBond::open_output(const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  FILE* fp = fopen(tmp.c_str(), "w");
-  if (!fp) {
-    const std::string msg = "Fix bpm/bond: cannot open vtk file " + tmp;
-    error->one(FLERR, msg.c_str());
+// The atoms of the fix group at their centres, sorted by atom ID, with their intact bonds.
+void FixBpmBond::write_grains() {
+  constexpr int kValues = 10;  // id, type, x, v, radius, intact bonds
+  std::vector<double> mine;
+  double** x = atom->x;
+  double** v = atom->v;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double values[kValues] = {double(atom->tag[i]),
+                                    double(atom->type[i]),
+                                    x[i][0],
+                                    x[i][1],
+                                    x[i][2],
+                                    v[i][0],
+                                    v[i][1],
+                                    v[i][2],
+                                    atom->radius[i],
+                                    double(intact_bonds(i))};
+    mine.insert(mine.end(), values, values + kValues);
   }
-  return fp;
-}
-
-void FixBpmBond::close_output(FILE* fp, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  if (fclose(fp) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string msg = "Fix bpm/bond: cannot write vtk file " + path;
-    error->one(FLERR, msg.c_str());
+  const std::vector<double> all = gather_to_root(mine);
+  if (comm->me != 0) return;
+  std::vector<bplbm::bpm::Grain> grains(all.size() / kValues);
+  for (std::size_t k = 0; k < grains.size(); ++k) {
+    const double* g = &all[kValues * k];
+    grains[k] = {int(g[0]), int(g[1]), {g[2], g[3], g[4]}, {g[5], g[6], g[7]}, g[8], int(g[9])};
   }
+  std::sort(grains.begin(), grains.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  write_step(*grain_series_, bplbm::bpm::grain_polydata(grains));
 }

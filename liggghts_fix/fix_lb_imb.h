@@ -2,7 +2,9 @@
    the Noble-Torczynski immersed moving boundary. Doc page: doc/fix_lb_imb.txt. */
 #ifdef FIX_CLASS
 
-FixStyle(lb / imb, FixLbImb)
+// clang-format off
+FixStyle(lb/imb,FixLbImb)
+// clang-format on
 
 #else
 
@@ -84,6 +86,7 @@ class FixLbImb : public Fix {
     bool buoyancy = true;
     std::vector<Source> sources;
     double radius_scale = 1;
+    double remap_tolerance = 0;  // cells a grain may move before it is mapped again
     double init_velocity[3] = {0, 0, 0};
     double init_pressure = 0;
     int vtk_every = 0;

@@ -4,7 +4,9 @@
 // fix bpm/bond. Documentation: doc/pair_bpm_contact.txt.
 #ifdef PAIR_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
-PairStyle(bpm / contact, PairBpmContact)
+// clang-format off
+PairStyle(bpm/contact,PairBpmContact)
+// clang-format on
 #else
 
 #ifndef BPLBM_PAIR_BPM_CONTACT_H
@@ -35,6 +37,7 @@ class PairBpmContact : public Pair {
   };
 
   void allocate();
+  [[noreturn]] void coincident_atoms(int tag_a, int tag_b, double r);
   void check_timestep();
   bplbm::bpm::PairHistory make_bond(const BondCoeff& c, int tag_a, int tag_b, double overlap) const;
 

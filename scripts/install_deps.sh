@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-matplotlib
   cmake g++ make
+  patch dpkg-dev  # patches/install_into.sh; dpkg-source for the in-tree test's source package
 )
 
 missing=()

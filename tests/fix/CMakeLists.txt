@@ -36,7 +36,8 @@ set(bad_cases
   "shrink_wrap|needs a box of fixed size"
   "grain_larger_than_box|exceeds the box length 0.002 along y"
   "vtk_not_a_directory|cannot use VTK output directory 'notadir': not a directory"
-  "checkpoint_unwritable|checkpoint failed: cannot create")
+  "checkpoint_unwritable|checkpoint failed: cannot create"
+  "coincident_grains|are 0 apart, at the same position")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)
@@ -65,7 +66,8 @@ set(bad_arguments
   "count_not_whole@dx 1.0e-4 ${fluid} vtk 2.5 post@vtk N = 2.5 is not a whole number"
   "lattice_too_large@dx 1.0e-12 ${fluid}@cells of dx = 1e-12, more than 1073741824"
   "tau_too_large@dx 1.0e-4 nu 1.0e30 rho 1000 dt_lb 1.0e-3@exceeds 1000: the collision"
-  "face_unknown@dx 1.0e-4 ${fluid} bc xmid wall@bc face = xmid is not one of xlo, xhi")
+  "face_unknown@dx 1.0e-4 ${fluid} bc xmid wall@bc face = xmid is not one of xlo, xhi"
+  "remap_negative@dx 1.0e-4 ${fluid} remap_tolerance -1@remap_tolerance = -1 must be >= 0")
 foreach(entry ${bad_arguments})
   string(REPLACE "@" ";" parts "${entry}")
   list(GET parts 0 case)
@@ -95,7 +97,8 @@ target_compile_definitions(fix_lb_imb_reliability PRIVATE
 set_tests_properties(fix_lb_imb_reliability PROPERTIES PROCESSORS 2)
 
 # Soak of a small coupled bonded run, 1e5 DEM steps on 1 and 2 ranks (JSON soak_mass_conservation).
-bplbm_add_gtest(fix_lb_imb_soak SOURCES soak_test.cpp LABELS "validation;heavy" TIMEOUT 1500)
+# Label soak: left out of the default run (scripts/run_tests.sh), run by scripts/validate.sh.
+bplbm_add_gtest(fix_lb_imb_soak SOURCES soak_test.cpp LABELS "validation;heavy;soak" TIMEOUT 3000)
 target_compile_definitions(fix_lb_imb_soak PRIVATE
   BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/reliability"
   BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
