@@ -17,3 +17,11 @@ endif()
 add_executable(skip_features skip_features.cpp)
 target_include_directories(skip_features PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(skip_features PRIVATE lbm bplbm_flags)
+
+# Studies (BENCHMARKS.md, "Run time against error" and "Stability envelope"): run through
+# bench/accuracy_vs_time.sh and bench/stability.sh [--quick] [--out DIR], which also plot.
+foreach(study accuracy_vs_time stability)
+  add_executable(${study} ${study}.cpp)
+  target_include_directories(${study} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  target_link_libraries(${study} PRIVATE lbm bplbm_flags)
+endforeach()

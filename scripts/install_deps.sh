@@ -9,6 +9,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   libeigen3-dev libvtk9-dev
   libgtest-dev libbenchmark-dev
+  python3-matplotlib
   cmake g++ make
   patch dpkg-dev  # patches/install_into.sh; dpkg-source for the in-tree test's source package
   python3-matplotlib python3-vtk9  # plots of examples/hydraulic_fracture (VTK files read with VTK)
