@@ -428,8 +428,9 @@ void FixLbImb::print_setup_table() {
     std::fprintf(out, "  estimates  Ma = %.3g, Re = %.3g (boundary speed %g over box length %g)\n",
                  units_->mach(u_max), units_->reynolds(u_max, length), u_max, length);
     std::fprintf(out, "  memory     %.1f MB populations\n", bytes / 1048576.0);
-    for (const auto& w :
-         units_->warnings(u_max, s_.collision == lbm::CollisionModel::trt || s_.les_cs > 0))
+    for (const auto& w : units_->warnings(
+             u_max,
+             lbm::Units::stable_tau_edge(s_.collision == lbm::CollisionModel::trt, s_.les_cs > 0)))
       std::fprintf(out, "  WARNING    %s\n", w.c_str());
   }
 }

@@ -66,7 +66,7 @@ double Units::mach(double speed) const {
   return to_lattice_velocity(speed) / std::sqrt(cs2);
 }
 
-std::vector<std::string> Units::warnings(double speed, bool stabilised) const {
+std::vector<std::string> Units::warnings(double speed, double tau_edge) const {
   std::vector<std::string> out;
   const double ma = mach(speed);
   if (ma > 0.1) {
@@ -75,23 +75,25 @@ std::vector<std::string> Units::warnings(double speed, bool stabilised) const {
       << " m/s: compressibility errors grow as Ma^2; reduce dt";
     out.push_back(s.str());
   }
-  if (!stabilised && tau_ < 0.52) {
+  if (tau_ < tau_edge) {
     std::ostringstream s;
-    s << "tau = " << tau_ << " is close to 0.5 with plain BGK: expect instability; use TRT or "
-      << "LES, or a larger dt / smaller dx";
+    s << "tau = " << tau_ << " is below " << tau_edge
+      << ", where the lid-driven cavity benchmark (bench/stability) of this collision model became "
+      << "unstable: expect instability at high Reynolds numbers; use TRT or LES, or a larger dt "
+      << "/ smaller dx";
     out.push_back(s.str());
   }
   return out;
 }
 
-std::string Units::summary(double speed, double length, bool stabilised) const {
+std::string Units::summary(double speed, double length, double tau_edge) const {
   std::ostringstream s;
   s << "lattice units: dx = " << dx_ << " m, dt = " << dt_ << " s, tau = " << tau_
     << ", nu_lattice = " << lattice_viscosity() << "\n"
     << "  speed " << speed << " m/s -> " << to_lattice_velocity(speed)
     << " lattice, Ma = " << mach(speed) << ", Re = " << reynolds(speed, length) << " (length "
     << length << " m)\n";
-  for (const std::string& w : warnings(speed, stabilised)) s << "  warning: " << w << "\n";
+  for (const std::string& w : warnings(speed, tau_edge)) s << "  warning: " << w << "\n";
   return s.str();
 }
 

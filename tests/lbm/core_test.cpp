@@ -421,12 +421,16 @@ TEST(Units, ConversionsSummaryAndErrors) {
   const auto v = lbm::Units::from_time_step(1e-3, 1e-6, 1000, 0.1);
   EXPECT_NEAR(v.tau(), 0.8, 1e-12);
   EXPECT_NEAR(u.reynolds(0.01, 0.02), 200, 1e-9);
-  EXPECT_TRUE(u.warnings(1e-4, false).empty());
-  EXPECT_EQ(u.warnings(2e-3, true).size(), 1u);  // Ma = 0.2 / sqrt(1/3) > 0.1
+  const double bgk = lbm::Units::stable_tau_edge(false, false);
+  const double trt = lbm::Units::stable_tau_edge(true, false);
+  const double les = lbm::Units::stable_tau_edge(false, true);
+  EXPECT_TRUE(u.warnings(1e-4, bgk).empty());
+  EXPECT_EQ(u.warnings(2e-3, les).size(), 1u);  // Ma = 0.2 / sqrt(1/3) > 0.1
   const auto low = lbm::Units::from_tau(1e-3, 1e-6, 1000, 0.51);
-  EXPECT_EQ(low.warnings(1e-5, false).size(), 1u);
-  EXPECT_TRUE(low.warnings(1e-5, true).empty());
-  EXPECT_NE(u.summary(1e-3, 0.02, false).find("tau = 0.8"), std::string::npos);
+  EXPECT_EQ(low.warnings(1e-5, bgk).size(), 1u);
+  EXPECT_EQ(low.warnings(1e-5, trt).size(), 1u);  // 0.51 < TRT's edge 0.512
+  EXPECT_TRUE(low.warnings(1e-5, les).empty());
+  EXPECT_NE(u.summary(1e-3, 0.02, bgk).find("tau = 0.8"), std::string::npos);
   EXPECT_THROW(lbm::Units::from_tau(1e-3, 1e-6, 1000, 0.5), std::invalid_argument);
   EXPECT_THROW(lbm::Units::from_time_step(-1, 1e-6, 1000, 0.1), std::invalid_argument);
 }

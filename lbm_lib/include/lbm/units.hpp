@@ -43,11 +43,15 @@ class Units {
   double mach(double speed) const;
   double reynolds(double speed, double length) const { return speed * length / nu_; }
 
-  // Warnings for a run with characteristic speed `speed`: Ma > 0.1, and tau within 0.02 of 1/2
-  // unless the collision is stabilised (`stabilised`: TRT or LES).
-  std::vector<std::string> warnings(double speed, bool stabilised) const;
+  // The smallest tau at which the lid-driven cavity of bench/stability stayed stable (128^2, lid
+  // Ma 0.17, 4e4 steps; BENCHMARKS.md, "Stability envelope"): BGK 0.5206, TRT 0.5119, with
+  // Smagorinsky LES (Cs 0.1) 0.5046 at worst.
+  static double stable_tau_edge(bool trt, bool les) { return les ? 0.505 : trt ? 0.512 : 0.521; }
+  // Warnings for a run with characteristic speed `speed`: Ma > 0.1, and tau below `tau_edge`
+  // (stable_tau_edge of the collision model).
+  std::vector<std::string> warnings(double speed, double tau_edge) const;
   // Multi-line summary: dx, dt, tau, lattice nu, Ma and Re for (speed, length), warnings.
-  std::string summary(double speed, double length, bool stabilised) const;
+  std::string summary(double speed, double length, double tau_edge) const;
 
  private:
   Units(double dx, double nu, double rho, double dt, double tau)
