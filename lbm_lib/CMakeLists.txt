@@ -1,19 +1,13 @@
 # lbm: the standalone lattice Boltzmann library (no LIGGGHTS dependency).
 file(GLOB LBM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(LBM_SOURCES)
-  add_library(lbm STATIC ${LBM_SOURCES})
-  target_link_libraries(lbm PRIVATE bplbm_flags)
-  set_target_properties(lbm PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  set(LBM_SCOPE PUBLIC)
-else()
-  add_library(lbm INTERFACE)  # header-only until the first compiled source lands
-  set(LBM_SCOPE INTERFACE)
-endif()
-target_include_directories(lbm ${LBM_SCOPE} ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(lbm ${LBM_SCOPE} cxx_std_17)
-target_compile_options(lbm ${LBM_SCOPE} ${BPLBM_ARCH_FLAGS})
+add_library(lbm STATIC ${LBM_SOURCES})
+target_link_libraries(lbm PRIVATE bplbm_flags)
+set_target_properties(lbm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(lbm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(lbm PUBLIC cxx_std_17)
+target_compile_options(lbm PUBLIC ${BPLBM_ARCH_FLAGS})
 if(OpenMP_CXX_FOUND)
-  target_link_libraries(lbm ${LBM_SCOPE} OpenMP::OpenMP_CXX)
+  target_link_libraries(lbm PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
 # MPI blocks (lbm/mpi) and VTK output (lbm/io): their sources build to nothing without these.

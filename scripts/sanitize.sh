@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # scripts/sanitize.sh [ctest options...]: builds into build-asan with AddressSanitizer and
 # UndefinedBehaviorSanitizer (-DBPLBM_SANITIZE=ON) and runs the unit and MPI tests and a short
-# coupled bonded run (the hydraulic-fracture example, a few hundred steps on 1 and 2 ranks)
-# under them. Any sanitizer report fails the run. Writes the JSON line `sanitizer_suite` to
+# coupled bonded run (tests/fix/reliability/in.soak: a bonded patch of 67 discs spinning in a
+# closed box of fluid, 2000 DEM steps, on 1 and 2 ranks) under them. Any sanitizer report fails the run. Writes the JSON line `sanitizer_suite` to
 # $BPLBM_JSONL (default build-asan/sanitizer.jsonl).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -23,8 +23,9 @@ rm -rf "$work" && mkdir -p "$work"
 for np in 1 2; do
   launch=()
   [ "$np" -gt 1 ] && launch=(mpirun --allow-run-as-root --oversubscribe -np "$np")
-  if ! (cd "$work" && "${launch[@]}" "$build/bplbm" -in "$root/examples/hydraulic_fracture/in.hydrofrac" \
-          -var t_end 0.004 -log none > "coupled_np$np.txt" 2>&1); then
+  : > "$work/rss.sh"  # the soak script's memory probe, not needed here
+  if ! (cd "$work" && "${launch[@]}" "$build/bplbm" -in "$root/tests/fix/reliability/in.soak" \
+          -var steps 2000 -log none > "coupled_np$np.txt" 2>&1); then
     echo "sanitize: coupled run on $np rank(s) failed:"; tail -n 30 "$work/coupled_np$np.txt"
     status=1
   fi
@@ -33,5 +34,5 @@ for np in 1 2; do
   fi
 done
 pass=$([ $status -eq 0 ] && echo true || echo false)
-echo "{\"case\":\"sanitizer_suite\",\"quantity\":\"failures\",\"value\":$status,\"pass\":$pass,\"wall_s\":$(( $(date +%s) - start )),\"command\":\"scripts/sanitize.sh\",\"source\":\"ASan+UBSan: ctest -L 'unit|mpi' -LE heavy, hydraulic-fracture example t_end 0.004 on 1 and 2 ranks\"}" | tee -a "$jsonl"
+echo "{\"case\":\"sanitizer_suite\",\"quantity\":\"failures\",\"value\":$status,\"pass\":$pass,\"wall_s\":$(( $(date +%s) - start )),\"command\":\"scripts/sanitize.sh\",\"source\":\"ASan+UBSan: ctest -L 'unit|mpi' -LE heavy, in.soak 2000 steps on 1 and 2 ranks\"}" | tee -a "$jsonl"
 exit $status

@@ -201,9 +201,6 @@ class Boundaries {
     for (const Link& l : links_) f[l.q][l.ghost] = f[L::opp[l.q]][l.fluid] + l.wall_term;
   }
 
-  std::size_t ghost_cell_count() const { return ghost_cells_.size(); }
-  std::size_t link_count() const { return links_.size(); }
-
  private:
   struct GhostCell {
     Index ghost, reference;
