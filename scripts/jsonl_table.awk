@@ -34,7 +34,8 @@ BEGIN {
     cmd = ("test" in field) ? "`ctest --test-dir build -R '^" field["test"] "$'`" : ""
     printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", field["case"], field["quantity"],
            field["value"], field["reference"], err, field["tolerance"],
-           (field["pass"] == "true" ? "yes" : "**NO**"), field["resolution"], field["wall_s"],
+           (!("pass" in field) ? "reported" : field["pass"] == "true" ? "yes" : "**NO**"),
+           field["resolution"], field["wall_s"],
            field["source"], cmd
   } else {
     figures = ""

@@ -160,9 +160,17 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
     EXPECT_TRUE(bplbm::report_relative("hydrofrac_stress_boundary",
                                        std::string("sample_mean_stress_") + axis[c], whole[c],
                                        annulus[c], 0.05, clock.seconds()));
-    bplbm::report_relative(
-        "hydrofrac_stress_boundary", std::string("annulus_mean_stress_") + axis[c], annulus[3 + c],
-        annulus[c], 0.05, clock.seconds(), bplbm::JsonLine().add("asserted", false));
+    // Reported, not judged: around the borehole the stress concentrates (Kirsch), so the
+    // annulus does not carry the far-field stress.
+    bplbm::JsonLine()
+        .add("case", "hydrofrac_stress_boundary")
+        .add("quantity", std::string("annulus_mean_stress_") + axis[c])
+        .add("value", annulus[3 + c])
+        .add("reference", annulus[c])
+        .add("rel_error", std::fabs(annulus[3 + c] - annulus[c]) / std::fabs(annulus[c]))
+        .add("wall_s", clock.seconds())
+        .add("source", "annulus from the borehole to 0.7 R: the Kirsch concentration, reported")
+        .emit();
   }
   const auto rows = read_table(run.dir + "/breaks.txt");
   ASSERT_GT(rows.size(), 10u);
