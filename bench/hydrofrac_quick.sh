@@ -11,7 +11,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bplbm="" quick=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    --bplbm) bplbm=$2; shift 2 ;;
+    --bplbm) bplbm=$(realpath "$2"); shift 2 ;;
     --quick) quick=1; shift ;;
     *) echo "hydrofrac_quick.sh: unknown argument $1" >&2; exit 2 ;;
   esac
@@ -46,10 +46,10 @@ awk -v loop1="$(loop_time one)" -v loop2="$(loop_time two)" '
   END {
     fix = seconds["fix lb/imb total"]
     coupling = seconds["mapping grains"] + seconds["exchange with DEM"]
-    share = fix > 0 ? coupling / fix : 0
-    printf "{\"case\":\"hydrofrac_quick\",\"quantity\":\"mapping_exchange_share_of_fix\",\"value\":%.4f,\"target\":0.15,\"pass\":%s,\"loop_s\":%s", share, share <= 0.15 ? "true" : "false", loop1
+    share = (fix > 0) ? coupling / fix : 0
+    printf "{\"case\":\"hydrofrac_quick\",\"quantity\":\"mapping_exchange_share_of_fix\",\"value\":%.4f,\"target\":0.15,\"pass\":%s,\"loop_s\":%s", share, (share <= 0.15 ? "true" : "false"), loop1
     for (k = 1; k <= n; ++k) { key = order[k]; gsub(/[^a-zA-Z0-9]+/, "_", key); printf ",\"%s_s\":%s", key, seconds[order[k]] }
     printf ",\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"600-grain sample, q 1e-3, 1 rank, 1 thread; the split of the last run of in.hydrofrac (injection)\"}\n"
-    speedup = loop2 > 0 ? loop1 / loop2 : 0
-    printf "{\"case\":\"hydrofrac_2ranks\",\"quantity\":\"speedup_2_over_1_rank\",\"value\":%.3f,\"target\":1.6,\"pass\":%s,\"loop_1rank_s\":%s,\"loop_2ranks_s\":%s,\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"the quick case on 1 and 2 ranks, one thread each (the default example is larger)\"}\n", speedup, speedup >= 1.6 ? "true" : "false", loop1, loop2
+    speedup = (loop2 > 0) ? loop1 / loop2 : 0
+    printf "{\"case\":\"hydrofrac_2ranks\",\"quantity\":\"speedup_2_over_1_rank\",\"value\":%.3f,\"target\":1.6,\"pass\":%s,\"loop_1rank_s\":%s,\"loop_2ranks_s\":%s,\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"the quick case on 1 and 2 ranks, one thread each (the default example is larger)\"}\n", speedup, (speedup >= 1.6 ? "true" : "false"), loop1, loop2
   }' "$work/one/screen.txt" | tee -a "${BPLBM_JSONL:-/dev/null}"
