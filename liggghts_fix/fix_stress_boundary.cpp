@@ -10,6 +10,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "style_args.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -29,72 +30,38 @@ FixStressBoundary::FixStressBoundary(LAMMPS* lmp, int narg, char** arg) : Fix(lm
     error->all(FLERR,
                "Fix stress/boundary requires 'atom_modify map array' (boundary grains by ID)");
 
-  auto need = [&](int iarg, int count, const char* what) {
-    if (iarg + count >= narg) {
-      char msg[256];
-      std::snprintf(msg, sizeof msg, "Illegal fix stress/boundary command: %s", what);
-      error->all(FLERR, msg);
-    }
-  };
+  bplbm::StyleArgs args(lmp, "fix stress/boundary", narg, arg, 3);
   bool stress_given = false;
-  for (int iarg = 3; iarg < narg;) {
-    const char* key = arg[iarg];
+  while (!args.done()) {
+    const char* key = args.word("keyword");
     if (!std::strcmp(key, "stress")) {
-      need(iarg, 3, "stress needs SXX SYY SXY");
-      sigma_ = {force->numeric(FLERR, arg[iarg + 1]), force->numeric(FLERR, arg[iarg + 2]),
-                force->numeric(FLERR, arg[iarg + 3])};
+      const double sxx = args.number("stress SXX"), syy = args.number("stress SYY");
+      sigma_ = {sxx, syy, args.number("stress SXY")};
       stress_given = true;
-      iarg += 4;
     } else if (!std::strcmp(key, "principal")) {
-      need(iarg, 3, "principal needs S1 S2 ANGLE (degrees)");
-      sigma_ = stress::from_principal(force->numeric(FLERR, arg[iarg + 1]),
-                                      force->numeric(FLERR, arg[iarg + 2]),
-                                      force->numeric(FLERR, arg[iarg + 3]) * kPi / 180.0);
+      const double s1 = args.number("principal S1"), s2 = args.number("principal S2");
+      sigma_ = stress::from_principal(s1, s2, args.number("principal ANGLE") * kPi / 180.0);
       stress_given = true;
-      iarg += 4;
     } else if (!std::strcmp(key, "centre") || !std::strcmp(key, "center")) {
-      need(iarg, 2, "centre needs X Y");
-      centre_[0] = force->numeric(FLERR, arg[iarg + 1]);
-      centre_[1] = force->numeric(FLERR, arg[iarg + 2]);
+      centre_[0] = args.number("centre X");
+      centre_[1] = args.number("centre Y");
       centre_given_ = true;
-      iarg += 3;
     } else if (!std::strcmp(key, "sectors")) {
-      need(iarg, 1, "sectors needs N");
-      sectors_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (sectors_ < kMinBoundaryGrains)
-        error->all(FLERR, "Illegal fix stress/boundary command: sectors N needs N >= 3");
-      iarg += 2;
+      sectors_ = args.integer_at_least("sectors N", kMinBoundaryGrains);
     } else if (!std::strcmp(key, "every")) {
-      need(iarg, 1, "every needs N");
-      every_ = force->inumeric(FLERR, arg[iarg + 1]);
-      if (every_ < 1)
-        error->all(FLERR, "Illegal fix stress/boundary command: every N needs N >= 1");
-      iarg += 2;
+      every_ = args.integer_at_least("every N", 1);
     } else if (!std::strcmp(key, "ramp")) {
-      need(iarg, 1, "ramp needs T");
-      ramp_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (ramp_ < 0.0)
-        error->all(FLERR, "Illegal fix stress/boundary command: ramp T needs T >= 0");
-      iarg += 2;
+      ramp_ = args.at_least("ramp T", 0.0);
     } else if (!std::strcmp(key, "thickness")) {
-      need(iarg, 1, "thickness needs t");
-      thickness_ = force->numeric(FLERR, arg[iarg + 1]);
-      if (thickness_ <= 0.0)
-        error->all(FLERR, "Illegal fix stress/boundary command: thickness t needs t > 0");
-      iarg += 2;
+      thickness_ = args.greater("thickness t", 0.0);
     } else {
-      char msg[256];
-      std::snprintf(msg, sizeof msg,
-                    "Illegal fix stress/boundary command: unknown keyword '%s' (allowed: stress, "
-                    "principal, centre, sectors, every, ramp, thickness)",
-                    key);
-      error->all(FLERR, msg);
+      args.fail(
+          "unknown keyword '%s' (allowed: stress, principal, centre, sectors, every, ramp, "
+          "thickness)",
+          key);
     }
   }
-  if (!stress_given)
-    error->all(FLERR,
-               "Illegal fix stress/boundary command: give the stress (stress SXX SYY SXY or "
-               "principal S1 S2 ANGLE)");
+  if (!stress_given) args.fail("give the stress (stress SXX SYY SXY or principal S1 S2 ANGLE)");
 
   vector_flag = 1;
   size_vector = 6;

@@ -24,7 +24,7 @@ foreach(np 1 2)
           "empty_group|group nothing has 0 grains"
           "off_centre|boundary grains (non-empty sectors of 8"
           "no_stress|give the stress"
-          "few_sectors|sectors N needs N >= 3"
+          "few_sectors|sectors N = 2 must be an integer >= 3"
           "three_d|works in 2D only")
     string(REPLACE "|" ";" parts "${case_message}")
     list(GET parts 0 case)
