@@ -3,8 +3,9 @@
 # valgrind cannot decode AVX-512) and runs a short coupled bonded run (tests/fix/reliability/
 # in.soak: a bonded patch of 67 discs spinning in a closed box of fluid, 100 DEM steps, one
 # rank) under valgrind's memcheck. Fails on any memcheck
-# error in our code or a definite leak; Open MPI's and LIGGGHTS's own allocations at exit are
-# reported as "still reachable", which is not a failure. Writes the JSON line `valgrind_clean`
+# error or a definite leak; Open MPI's own allocations in MPI_Init/MPI_Finalize, which it never
+# frees, are suppressed (scripts/valgrind-openmpi.supp and Open MPI's own suppression file), and
+# allocations still reachable at exit are not a failure. Writes the JSON line `valgrind_clean`
 # to $BPLBM_JSONL (default build-valgrind/valgrind.jsonl).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,7 +21,10 @@ rm -rf "$work" && mkdir -p "$work"
 start=$(date +%s)
 steps=${BPLBM_VALGRIND_STEPS:-100}
 : > "$work/rss.sh"  # the soak script's memory probe, not needed here
-(cd "$work" && OMP_NUM_THREADS=1 valgrind --tool=memcheck --error-exitcode=3 \
+suppressions=(--suppressions="$root/scripts/valgrind-openmpi.supp")
+[ -f /usr/share/openmpi/openmpi-valgrind.supp ] &&
+  suppressions+=(--suppressions=/usr/share/openmpi/openmpi-valgrind.supp)
+(cd "$work" && OMP_NUM_THREADS=1 valgrind --tool=memcheck --error-exitcode=3 "${suppressions[@]}" \
    --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite \
    --track-origins=yes --log-file=memcheck.txt \
    "$build/bplbm" -in "$root/tests/fix/reliability/in.soak" -var steps "$steps" \
