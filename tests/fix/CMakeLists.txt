@@ -97,8 +97,7 @@ target_compile_definitions(fix_lb_imb_reliability PRIVATE
 set_tests_properties(fix_lb_imb_reliability PROPERTIES PROCESSORS 2)
 
 # Soak of a small coupled bonded run, 1e5 DEM steps on 1 and 2 ranks (JSON soak_mass_conservation).
-# Label soak: left out of the default run (scripts/run_tests.sh), run by scripts/validate.sh.
-bplbm_add_gtest(fix_lb_imb_soak SOURCES soak_test.cpp LABELS "validation;heavy;soak" TIMEOUT 3000)
+bplbm_add_gtest(fix_lb_imb_soak SOURCES soak_test.cpp LABELS "validation;heavy;soak" TIMEOUT 1500)
 target_compile_definitions(fix_lb_imb_soak PRIVATE
   BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/reliability"
   BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
