@@ -258,12 +258,31 @@ TEST(FixLbImbReliability, CoincidentGrainsAreAnError) {
                     "two bonded grains at one position (pair_style bpm/contact)");
 }
 
+// A full file system: a 64 kB tmpfs filled to the last byte (needs root and mount; without them
+// only the two other cases run, and the JSON line says so).
+std::string full_file_system() {
+  const std::string dir = bplbm_test::fresh_workdir("full_fs") + "/mnt";
+  const std::string cmd = "mkdir -p '" + dir + "' && mount -t tmpfs -o size=64k tmpfs '" + dir +
+                          "' 2>/dev/null && (dd if=/dev/zero of='" + dir +
+                          "/filler' bs=4k 2>/dev/null; true)";
+  return std::system(cmd.c_str()) == 0 ? dir : std::string();
+}
+
 TEST(FixLbImbReliability, UnwritableOutputIsAnError) {
+  std::vector<BadInput> inputs = {
+      {"vtk_not_a_directory.in", {}, "cannot use VTK output directory 'notadir': not a directory"},
+      {"checkpoint_unwritable.in", {}, "checkpoint failed: cannot create"}};
+  const std::string full = full_file_system();
+  if (!full.empty())
+    inputs.push_back({"vtk_full_disk.in", {{"full", full}}, "No space left on device"});
   report_bad_inputs(
-      "readonly_output_error",
-      {{"vtk_not_a_directory.in", {}, "cannot use VTK output directory 'notadir': not a directory"},
-       {"checkpoint_unwritable.in", {}, "checkpoint failed: cannot create"}},
-      "VTK directory that is a file, checkpoint into a missing directory");
+      "readonly_output_error", inputs,
+      std::string("VTK directory that is a file, checkpoint into a missing directory") +
+          (full.empty() ? " (no tmpfs mount here: full disk not tried)"
+                        : ", VTK output into a full file system"));
+  if (!full.empty()) {
+    EXPECT_EQ(std::system(("umount '" + full + "'").c_str()), 0);
+  }
 }
 
 // Numbers that strtod/atof-based readers take as something else, each in fix lb/imb's dx.
