@@ -261,8 +261,9 @@ TEST(FixLbImbReliability, CoincidentGrainsAreAnError) {
 // A full file system: a 64 kB tmpfs filled to the last byte (needs root and mount; without them
 // only the two other cases run, and the JSON line says so).
 std::string full_file_system() {
-  const std::string dir = bplbm_test::fresh_workdir("full_fs") + "/mnt";
-  const std::string cmd = "mkdir -p '" + dir + "' && mount -t tmpfs -o size=64k tmpfs '" + dir +
+  const std::string dir = std::string(BPLBM_WORKDIR) + "/full_fs/mnt";
+  const std::string cmd = "umount '" + dir + "' 2>/dev/null; rm -rf '" + dir + "' && mkdir -p '" +
+                          dir + "' && mount -t tmpfs -o size=64k tmpfs '" + dir +
                           "' 2>/dev/null && (dd if=/dev/zero of='" + dir +
                           "/filler' bs=4k 2>/dev/null; true)";
   return std::system(cmd.c_str()) == 0 ? dir : std::string();
