@@ -37,7 +37,8 @@ set(bad_cases
   "grain_larger_than_box|exceeds the box length 0.002 along y"
   "vtk_not_a_directory|cannot use VTK output directory 'notadir': not a directory"
   "checkpoint_unwritable|checkpoint failed: cannot create"
-  "coincident_grains|are 0 apart, at the same position")
+  "coincident_grains|are 0 apart, at the same position"
+  "grain_through_wall|is outside the lattice [0, 0.002] by more than half a cell")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)
