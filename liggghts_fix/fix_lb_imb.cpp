@@ -448,6 +448,7 @@ void FixLbImb::setup(int) {
   fluid_->set_timing(true);
   fluid_->reset_step_times();
   run_start_ = MPI_Wtime();
+  run_first_lb_step_ = lb_steps_;
   add_held_forces();
 }
 
@@ -485,7 +486,7 @@ void FixLbImb::print_time_split(double run_seconds) {
   for (FILE* out : {screen, logfile}) {
     if (!out) continue;
     std::fprintf(out, "fix lb/imb %s time split (mean over %d rank(s), %ld LB steps):\n", id,
-                 comm->nprocs, lb_steps_);
+                 comm->nprocs, lb_steps_ - run_first_lb_step_);
     std::fprintf(out, "  %-26s %10s %7s %7s\n", "part", "seconds", "% fix", "% run");
     for (int k = 0; k < 8; ++k)
       std::fprintf(out, "  %-26s %10.4g %7.2f %7.2f\n", names[k], mean[k],

@@ -138,6 +138,7 @@ class FixLbImb : public Fix {
     double mapping = 0, exchange = 0, guard = 0, output = 0;
   } times_;
   double run_start_ = 0;
+  long run_first_lb_step_ = 0;  // lb_steps_ at this run's setup
 };
 
 }  // namespace LAMMPS_NS
