@@ -160,6 +160,9 @@ def run_case(script, bplbm, ranks, mpiexec, timeout=60):
         except subprocess.TimeoutExpired:
             return "hang", "no end after %d s" % timeout
     text = p.stdout + p.stderr
+    sanitizer = re.search(r"ERROR: (AddressSanitizer|LeakSanitizer).*$|runtime error:.*$", text, re.M)
+    if sanitizer:
+        return "crash", "sanitizer: " + sanitizer.group(0)[:200]
     error = re.search(r"^ERROR.*$", text, re.M)
     if error:
         return "error", error.group(0)[:300]

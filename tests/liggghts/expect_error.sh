@@ -19,5 +19,8 @@ status=$?
 if [ $status -eq 0 ]; then echo "expected failure, got exit 0:"; echo "$out" | tail -n 5; exit 1; fi
 if [ $status -eq 124 ]; then echo "hung (killed after 120 s):"; echo "$out" | tail -n 5; exit 1; fi
 if [ $status -ge 128 ] && [ $status -ne 134 ]; then echo "crashed (status $status):"; echo "$out" | tail -n 5; exit 1; fi
+if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" <<<"$out"; then
+  echo "sanitizer report:"; grep -E -A5 "Sanitizer|runtime error:" <<<"$out" | head -n 20; exit 1
+fi
 grep -qF -- "$message" <<<"$out" || { echo "expected '$message' in:"; echo "$out" | tail -n 5; exit 1; }
 echo "got expected error on $np rank(s): $(grep -F -- "$message" <<<"$out" | head -n 1)"
