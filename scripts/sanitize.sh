@@ -24,7 +24,8 @@ else
 fi
 jsonl=${BPLBM_JSONL:-$build/sanitizer.jsonl}
 # Open MPI keeps allocations until exit: leaks are checked by valgrind (scripts/valgrind.sh).
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
+# LIGGGHTS's own use-after-free in Error::all's "tip of the day" is suppressed (asan-liggghts.supp).
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1:suppressions=$root/scripts/asan-liggghts.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 start=$(date +%s)
 status=0
