@@ -113,10 +113,34 @@ class Hydrofrac : public ::testing::Test {
     return run_bplbm(name, kExample + "/in.hydrofrac", vars);
   }
 
+  // The anisotropic case sigma_xx = 2 sigma_yy on `ranks` ranks, run once per rank count.
+  static const bplbm_test::Run& aniso_x(int ranks) {
+    static bplbm_test::Run runs[3];
+    static bool done[3] = {false, false, false};
+    if (!done[ranks]) {
+      bplbm_test::Vars vars = kQuick;
+      vars.push_back({"sample", sample_});
+      vars.push_back({"sigma_xx", "-200"});
+      vars.push_back({"sigma_yy", "-100"});
+      runs[ranks] =
+          run_bplbm("aniso_x_np" + std::to_string(ranks), kExample + "/in.hydrofrac", vars, ranks);
+      done[ranks] = true;
+    }
+    return runs[ranks];
+  }
+
   static bplbm_test::Run prepared_;
   static std::string sample_;
   static double prepare_s_;
 };
+
+// The peak of the borehole pressure in breaks.txt: its row.
+std::size_t peak_row(const std::vector<std::vector<double>>& rows) {
+  std::size_t peak = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (rows[k][kPressure] > rows[peak][kPressure]) peak = k;
+  return peak;
+}
 
 bplbm_test::Run Hydrofrac::prepared_;
 std::string Hydrofrac::sample_;
@@ -146,7 +170,7 @@ TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
 TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
   const bplbm::Stopwatch clock;
-  const auto run = fracture("aniso_x", {{"sigma_xx", "-200"}, {"sigma_yy", "-100"}});
+  const auto& run = aniso_x(1);
   ASSERT_EQ(run.status, 0) << tail(run.text);
   // Stress boundary: Love-Weber mean stress (compute stress/atom) of the whole confined sample over
   // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (the
@@ -174,9 +198,7 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   }
   const auto rows = read_table(run.dir + "/breaks.txt");
   ASSERT_GT(rows.size(), 10u);
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k][kPressure] > rows[peak][kPressure]) peak = k;
+  const std::size_t peak = peak_row(rows);
   const double p_peak = rows[peak][kPressure];
   const double bonds0 = rows[0][kIntact] + rows[0][kTensile] + rows[0][kShear];
   double broken_below_half = 0, p_after_min = p_peak, deviation_max = 0;
@@ -227,6 +249,38 @@ TEST_F(Hydrofrac, OrientationAlongYWithStressesSwapped) {
                                          .add("angle_deg", o.angle_deg)
                                          .add("cracks", o.cracks)
                                          .add("anisotropy", o.anisotropy)));
+}
+
+// The same case on 2 ranks: breakdown pressure within 2%, broken bonds within 5%, crack axis
+// within 10 degrees of the 1-rank run (the grains and the fluid agree to round-off, which the
+// fracture may amplify).
+TEST_F(Hydrofrac, TwoRanksAgreeWithOne) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto& one = aniso_x(1);
+  const auto& two = aniso_x(2);
+  ASSERT_EQ(one.status, 0) << tail(one.text);
+  ASSERT_EQ(two.status, 0) << tail(two.text);
+  const auto rows1 = read_table(one.dir + "/breaks.txt");
+  const auto rows2 = read_table(two.dir + "/breaks.txt");
+  ASSERT_GT(rows1.size(), 10u);
+  ASSERT_GT(rows2.size(), 10u);
+  const double p1 = rows1[peak_row(rows1)][kPressure], p2 = rows2[peak_row(rows2)][kPressure];
+  const double w = clock.seconds();
+  const bplbm::JsonLine ranks =
+      bplbm::JsonLine().add("ranks", 2).add("compared_with", "the 1-rank run");
+  EXPECT_TRUE(bplbm::report_relative("hydrofrac_mpi_consistent", "breakdown_pressure", p2, p1, 0.02,
+                                     w, ranks));
+  const double broken1 = rows1.back()[kTensile] + rows1.back()[kShear];
+  const double broken2 = rows2.back()[kTensile] + rows2.back()[kShear];
+  ASSERT_GT(broken1, 0.0);
+  EXPECT_TRUE(bplbm::report_relative("hydrofrac_mpi_consistent", "broken_bonds", broken2, broken1,
+                                     0.05, w, ranks));
+  const Orientation o1 = crack_orientation(one.text), o2 = crack_orientation(two.text);
+  ASSERT_GT(o1.cracks, 5);
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_mpi_consistent", "crack_angle_difference_deg",
+                                     axis_difference(o2.angle_deg, o1.angle_deg), 0.0, 10.0, w,
+                                     ranks));
 }
 
 // Closed outer boundary: the fluid mass grows by rho times the injected volume.

@@ -67,6 +67,11 @@ TEST(MpiBitwise, TaylorGreen3DWithCornerVelocities) {
 TEST(MpiBitwise, ChannelWithCylinder2D) {
   expect_bitwise<lbm::D2Q9>("mpi_bitwise_obstacle", "channel_2d");
 }
+// Pressure faces across the cut: their corner ghosts next to the cut are extrapolated from
+// halo cells.
+TEST(MpiBitwise, DrainedBox2D) {
+  expect_bitwise<lbm::D2Q9>("mpi_bitwise_obstacle", "drained_2d");
+}
 TEST(MpiBitwise, ChannelWithSphere3D) {
   expect_bitwise<lbm::D3Q19>("mpi_bitwise_obstacle", "channel_3d");
 }

@@ -65,7 +65,21 @@ void setup_channel(lbm::Solver<L>& solver, const std::array<int, 3>& n) {
   solver.initialize_uniform(1.0, {0, 0, 0});
 }
 
+// A box drained at the reference density through all four faces, with a density bump off its
+// centre whose pressure wave reaches every face: the ghost rows of the y faces cross the x cut.
+template <class L>
+void setup_drained_box(lbm::Solver<L>& solver, const std::array<int, 3>& n) {
+  for (auto f : {lbm::Face::xlo, lbm::Face::xhi, lbm::Face::ylo, lbm::Face::yhi})
+    solver.set_face(f, lbm::FaceSpec::pressure(1.0));
+  solver.initialize([&](long x, long y, long, double& rho, std::array<double, 3>& u) {
+    const double dx = x - 0.4 * n[0], dy = y - 0.55 * n[1];
+    rho = 1.0 + 0.01 * std::exp(-(dx * dx + dy * dy) / 18.0);
+    u = {0.01, 0.005, 0};
+  });
+}
+
 inline FlowCase flow_case(const std::string& name) {
+  if (name == "drained_2d") return {name, {48, 40, 1}, {false, false, true}, 300};
   if (name == "taylor_green_2d") return {name, {48, 40, 1}, {true, true, true}, 300};
   if (name == "taylor_green_3d") return {name, {24, 20, 18}, {true, true, true}, 80};
   if (name == "channel_2d") return {name, {80, 34, 1}, {false, false, true}, 400};
@@ -76,6 +90,8 @@ template <class L>
 void setup(lbm::Solver<L>& solver, const FlowCase& c) {
   if (c.name.rfind("taylor_green", 0) == 0)
     setup_taylor_green(solver, c.size);
+  else if (c.name == "drained_2d")
+    setup_drained_box(solver, c.size);
   else
     setup_channel(solver, c.size);
 }

@@ -90,6 +90,16 @@ TEST(MpiImbCornerForce, Discs2D) {
                                                particle(9, {17.4, 28.2, 0}, 4.6, 0)});
 }
 
+// A row of discs a cell apart along x, across the 2-rank cut at x = 17 and the 4-rank cut at
+// 33: neither is a multiple of the SIMD width, so a line of cells of the block holds the end
+// of one global line and the start of the next, each met by another disc.
+TEST(MpiImbCornerForce, DiscRowAcrossUnalignedCuts) {
+  std::vector<lbm::imb::Particle> row;
+  for (int n = 0; n < 8; ++n)
+    row.push_back(particle(20 + n, {3.6 + 5.9 * n, 20.3 + 0.4 * (n % 2), 0}, 2.4, 0.001 * (n - 3)));
+  expect_serial_loads<lbm::D2Q9>({52, 40, 1}, row);
+}
+
 TEST(MpiImbCornerForce, Spheres3D) {
   expect_serial_loads<lbm::D3Q19>({20, 16, 18}, {particle(3, {9.6, 5.3, 12.8}, 3.7, 0.001),
                                                  particle(5, {14.2, 11.5, 7.3}, 3.1, 0)});

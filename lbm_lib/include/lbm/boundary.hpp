@@ -1,7 +1,8 @@
 // Boundary conditions, applied from precomputed lists to the SOURCE populations (Block::src)
 // before the pull sweep: each entry writes the ghost (or solid-cell) populations that a fluid
 // cell will pull, so the bulk sweep never tests a cell. Order per step: halo/periodic ghost fill
-// (halo.hpp), then
+// (halo.hpp; an overlapped step applies the entries whose cells the fill has finished once it
+// has started, before its interior sweep, the others after it), then
 //   1. ghost cells of velocity / pressure / outflow faces (non-equilibrium extrapolation,
 //      Guo, Zheng & Shi 2002; outflow copies the inner neighbour), then
 //   2. half-way bounce-back links into walls and solid cells (Ladd 1994, moving-wall term).
@@ -12,6 +13,7 @@
 #ifndef LBM_BOUNDARY_HPP
 #define LBM_BOUNDARY_HPP
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -119,6 +121,17 @@ class Boundaries {
       }
       return mask;
     };
+    // The faces whose ghost fill writes local cell (x, y, z), as a bit mask: the block's faces
+    // it lies outside of that are not boundary faces.
+    auto fill_faces = [&](int x, int y, int z) {
+      const int c[3] = {x, y, z};
+      unsigned mask = 0;
+      for (int a = 0; a < 3; ++a) {
+        if (c[a] < 0 && !on_boundary[2 * a]) mask |= 1u << (2 * a);
+        if (c[a] >= n[a] && !on_boundary[2 * a + 1]) mask |= 1u << (2 * a + 1);
+      }
+      return mask;
+    };
     auto first_wall = [&](unsigned mask) {
       for (int f = 0; f < 6; ++f)
         if ((mask >> f & 1u) && faces[f].type == BoundaryType::wall) return f;
@@ -144,7 +157,8 @@ class Boundaries {
                          block.index(r[0], r[1], r[2]),
                          spec.type,
                          T(spec.density),
-                         {T(spec.velocity[0]), T(spec.velocity[1]), T(spec.velocity[2])}};
+                         {T(spec.velocity[0]), T(spec.velocity[1]), T(spec.velocity[2])},
+                         fill_faces(x, y, z) | fill_faces(r[0], r[1], r[2])};
           if (spec.type == BoundaryType::velocity && spec.profile) {
             const auto u =
                 spec.profile(double(x + block.offset()[0]), double(y + block.offset()[1]),
@@ -170,17 +184,50 @@ class Boundaries {
             // Ladd (1994): f_q(x) = f*_opp(q)(x) + 2 w_q rho0 c_q.u_w / cs2.
             const double cu = L::c[q][0] * uw[0] + L::c[q][1] * uw[1] + L::c[q][2] * uw[2];
             links_.push_back({block.index(sx, sy, sz), block.index(x, y, z), q,
-                              T(2 * L::w[q] * rho0 * cu / L::cs2)});
+                              T(2 * L::w[q] * rho0 * cu / L::cs2), fill_faces(sx, sy, sz)});
           }
         }
+    order_for_fill({});
+  }
+
+  // Orders the lists for an overlapped step: first the entries that touch only cells of the
+  // block, its boundary ghosts and ghosts of the faces `final` after GhostFill::start() (in
+  // Face order), then the others.
+  void order_for_fill(const std::array<bool, 6>& final) {
+    unsigned pending = 0;
+    for (int f = 0; f < 6; ++f)
+      if (!final[f]) pending |= 1u << f;
+    auto ready = [pending](const auto& entry) { return (entry.fill_faces & pending) == 0; };
+    ready_ghost_cells_ =
+        std::size_t(std::stable_partition(ghost_cells_.begin(), ghost_cells_.end(), ready) -
+                    ghost_cells_.begin());
+    ready_links_ =
+        std::size_t(std::stable_partition(links_.begin(), links_.end(), ready) - links_.begin());
   }
 
   // Writes the boundary populations into the source populations of `block` (post-collision
   // state; `force` is the body force density, zero without forcing).
   void apply(Block<L, T>& block, const T* force) const {
+    apply_ready(block, force);
+    apply_rest(block, force);
+  }
+  // An overlapped step in two parts (order_for_fill): the entries ready once the fill has
+  // started, applied before any sweep of the step (the interior sweep writes into the slots of
+  // border and ghost cells that they read), and the rest once the fill is finished.
+  void apply_ready(Block<L, T>& block, const T* force) const {
+    apply(block, force, 0, ready_ghost_cells_, 0, ready_links_);
+  }
+  void apply_rest(Block<L, T>& block, const T* force) const {
+    apply(block, force, ready_ghost_cells_, ghost_cells_.size(), ready_links_, links_.size());
+  }
+
+ private:
+  void apply(Block<L, T>& block, const T* force, std::size_t cells_begin, std::size_t cells_end,
+             std::size_t links_begin, std::size_t links_end) const {
     T* f[L::Q];
     for (int q = 0; q < L::Q; ++q) f[q] = block.src(q);
-    for (const GhostCell& c : ghost_cells_) {
+    for (std::size_t k = cells_begin; k < cells_end; ++k) {
+      const GhostCell& c = ghost_cells_[k];
       if (c.type == BoundaryType::outflow) {
         for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = f[q][c.reference];
         continue;
@@ -198,24 +245,29 @@ class Boundaries {
         cell::equilibrium<L>(c.rho, u, eq_b);
       for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = eq_b[q] + fr[q] - eq_ref[q];
     }
-    for (const Link& l : links_) f[l.q][l.ghost] = f[L::opp[l.q]][l.fluid] + l.wall_term;
+    for (std::size_t k = links_begin; k < links_end; ++k) {
+      const Link& l = links_[k];
+      f[l.q][l.ghost] = f[L::opp[l.q]][l.fluid] + l.wall_term;
+    }
   }
 
- private:
   struct GhostCell {
     Index ghost, reference;
     BoundaryType type;
     T rho;
     T u[3];
+    unsigned fill_faces;  // the faces whose ghost fill writes the ghost or the reference
   };
   // The population q that fluid cell `fluid` pulls from `ghost` (a wall ghost or solid cell).
   struct Link {
     Index ghost, fluid;
     int q;
     T wall_term;
+    unsigned fill_faces;  // the faces whose ghost fill writes the ghost (a solid cell there)
   };
   std::vector<GhostCell> ghost_cells_;
   std::vector<Link> links_;
+  std::size_t ready_ghost_cells_ = 0, ready_links_ = 0;
 };
 
 }  // namespace lbm

@@ -241,11 +241,12 @@ class Solver {
     PhaseClock clock(timing_);
     if (overlapped_) {
       ghost_fill_->start(block_);
+      boundaries_.apply_ready(block_, relaxation_.force);
       clock.lap(times_.halo_and_boundaries);
       kernel_(block_, interior_, relaxation_);
       clock.lap(times_.bulk);
       ghost_fill_->finish(block_);
-      boundaries_.apply(block_, relaxation_.force);
+      boundaries_.apply_rest(block_, relaxation_.force);
       clock.lap(times_.halo_and_boundaries);
       kernel_(block_, border_, relaxation_);
     } else {
@@ -462,7 +463,10 @@ class Solver {
       }
     }
     overlapped_ = overlap_ != HaloOverlap::off && ghost_fill_->overlaps();
-    if (overlapped_) build_interior_area();
+    if (overlapped_) {
+      build_interior_area();
+      boundaries_.order_for_fill(ghost_fill_->final_after_start());
+    }
     build_spans();
     if (overlapped_ && overlap_ == HaloOverlap::automatic &&
         double(cell_count(border_)) > kMaxOverlapBorderShare * double(cell_count(spans_)))

@@ -251,11 +251,16 @@ class ImmersedBoundary {
     const long x_end = std::min<long>(x0 + W - block_x, block_nx);
     const CoveredRun* only = count == 1 ? &runs[meeting[0]] : nullptr;
     int m = 0;  // without shared cells: the first meeting run not before the cell
+    // A pack holds the cells of one global line: where the block's x offset is not a multiple
+    // of W, a line of the block also holds the end of the global line before it, in a pack of
+    // its own (the two packs' lanes are disjoint).
+    bool opened = false;
     for (long x = x_begin; x < x_end; ++x) {
       const Index i = block.index(static_cast<int>(x), y, z);
       if (flags[i] == solid) continue;
       const int lane = static_cast<int>(x % W);
-      if (packs_.empty() || packs_.back().base != i - lane) {
+      if (!opened || packs_.back().base != i - lane) {
+        opened = true;
         finish_pack();
         start_pack(i - lane, shared, only);
       }
