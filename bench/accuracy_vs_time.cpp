@@ -142,7 +142,7 @@ Sample run(const Vortex& vortex, lbm::CollisionModel model) {
 }
 
 // Schaefer-Turek 2D-1 at `cells_per_diameter`: the relative cD error of the steady state
-// (reference values: ../shared/REFERENCES.md). Lattice placement as in the test: the channel
+// (reference: Schaefer & Turek 1996). Lattice placement as in the test: the channel
 // height a whole number of cells, walls half a cell outside, inlet and outlet at ghost nodes.
 Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
                       lbm::CollisionModel model) {

@@ -8,7 +8,7 @@
 # builds the system afresh and runs 20 untimed steps before the timed ones.
 #
 # Per round three costs, in ns per particle-step: the whole time-step loop in the main thread's
-# CPU time (the cost per particle-step; it excludes time the shared machine gave to
+# CPU time (the target's cost per particle-step; it excludes time the shared machine gave to
 # other processes, but the run's set-up - one neighbor build and one force evaluation - is
 # included), the loop in wall time and the pair evaluation alone (LIGGGHTS's "Pair time", wall).
 # Fields: ratio = median over the pairs of rounds of bpm/hertz in CPU time; ratio_min = fastest

@@ -1,5 +1,5 @@
 // Force law of the contact-bond model (pair_style bpm/contact), after Potyondy & Cundall (2004)
-// as written in the source paper (equation numbers are the paper's). Free of LIGGGHTS so
+// (equation numbers as in doc/pair_bpm_contact.txt). Free of LIGGGHTS so
 // that unit tests exercise exactly the code the pair style runs.
 //
 // Geometry of one pair (a, b): n points from b to a, overlap = r_a + r_b - |x_a - x_b| (< 0 for a

@@ -1,7 +1,7 @@
 // Registration of bplbm's styles with Debian's prebuilt LIGGGHTS 3.8 library.
 //
 // The library's style tables are filled from style headers at its own compile time, so styles
-// built outside it are added to the maps at run time (see ../../shared notes, LIGGGHTS-3.8.md).
+// built outside it are added to the maps at run time (style_registry.cpp).
 #ifndef BPLBM_STYLE_REGISTRY_H
 #define BPLBM_STYLE_REGISTRY_H
 

@@ -1,4 +1,4 @@
-# Tests of pair_style bpm/contact, fix bpm/bond and compute bpm/bond (issue 7).
+# Tests of pair_style bpm/contact, fix bpm/bond and compute bpm/bond (doc/pair_bpm_contact.txt).
 # Unit tests call the force law (liggghts_fix/bpm_force_law.h) directly; the others run the
 # bplbm executable on the scripts in inputs/ and check what it writes.
 bplbm_add_gtest(bpm_force_law_test SOURCES force_law_test.cpp LABELS unit TIMEOUT 60)

@@ -1,5 +1,5 @@
 // Validation cases of fix lb/imb: the input scripts of examples/validation/ run through bplbm;
-// each prints its result line, compared here with the reference at the tolerance.
+// each prints its result line, compared here with the reference at the case's tolerance.
 #include <gtest/gtest.h>
 
 #include <algorithm>

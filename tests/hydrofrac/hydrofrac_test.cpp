@@ -150,7 +150,7 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   ASSERT_EQ(run.status, 0) << tail(run.text);
   // Stress boundary: Love-Weber mean stress (compute stress/atom) of the whole confined sample over
   // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (the
-  // issue's interior measure, reported).
+  // interior measure, reported).
   const std::vector<double> whole = numbers_after(run.text, "hydrofrac_confined_whole measured");
   const std::vector<double> annulus = numbers_after(run.text, "hydrofrac_confined applied");
   ASSERT_EQ(whole.size(), 3u) << tail(run.text);

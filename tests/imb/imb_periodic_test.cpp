@@ -91,7 +91,7 @@ struct ArrayCase {
 };
 
 TEST(ImbSanganiAcrivos, SquareArrayDragWithinThreePercent) {
-  // Sangani & Acrivos (1982), table 1 (via ../shared/REFERENCES.md); >= 20 cells per diameter.
+  // Sangani & Acrivos (1982, Int. J. Multiphase Flow 8), table 1; >= 20 cells per diameter.
   const ArrayCase cases[] = {{"sangani_acrivos_c0.05", 0.05, 15.56, 80},
                              {"sangani_acrivos_c0.1", 0.10, 24.83, 58},
                              {"sangani_acrivos_c0.2", 0.20, 51.53, 42},

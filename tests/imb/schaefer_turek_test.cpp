@@ -1,7 +1,7 @@
 // Schaefer & Turek (1996) benchmark 2D-1: steady flow at Re = 20 past a cylinder in a channel,
 // the cylinder an IMB disc (Noble & Torczynski B2 weighting, TRT). Channel 2.2 x 0.41, cylinder
 // radius 0.05 centred at (0.2, 0.2), nu = 1e-3, rho = 1, parabolic inflow u_max = 0.3
-// (reference values: ../shared/REFERENCES.md). cD = 2 F_x / (rho U_mean^2 D), cL likewise.
+// (Schaefer & Turek 1996, Notes Numer. Fluid Mech. 52). cD = 2 F_x / (rho U_mean^2 D), cL likewise.
 //
 // Lattice placement: dx = D / N and the channel height is a whole number of cells (4.1 N, so N
 // is a multiple of 10). Cell (i, j) sits at x = (i + 1) dx, y = (j + 1/2) dx: the half-way

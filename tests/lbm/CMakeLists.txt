@@ -1,5 +1,5 @@
-# lbm_lib core (issue 3): unit tests of the building blocks and validation against analytic and
-# published solutions. Each validation case prints one JSON line (tests/common/validation_result.hpp).
+# lbm_lib core (doc/lbm_core.md): unit tests of the building blocks and validation against
+# analytic and published solutions. Each validation case prints one JSON line (tests/common/validation_result.hpp).
 # The cases are sized for one core; ctest runs tests side by side on the 2-core machines, so they
 # run single-threaded (Threads.* in lbm_core_test checks the threaded sweep against the serial one).
 function(lbm_add_test name source label timeout)
