@@ -5,9 +5,8 @@
 // 1. Probe (STREAM-like, bytes counted as in STREAM): copy, triad, triad with non-temporal
 //    stores, in-place update; on 1 thread and on all threads; best of several repetitions.
 //    Arrays of 512 MiB each (`--probe-mib`): the probe must measure memory, not the last-level
-//    cache. Here the in-place update reads 16 and 32 MiB arrays at 80-110 and ~71 GB/s, 64 and
-//    128 MiB ones still 8-29% faster than 512 MiB ones (doc/lbm_core.md), so a smaller probe
-//    inflates the roofline of a lattice that does not fit in the caches.
+//    cache; arrays of 128 MiB and less still read faster (BENCHMARKS.md, History), so a smaller
+//    probe inflates the roofline of a lattice that does not fit in the caches.
 //    Probe and cases run in interleaved rounds (12; 4 with --quick); in a round each variant's
 //    steps alternate with BGK steps (B V V B). `mlups` and the probe are the best round;
 //    `cost_vs_bgk` the median over rounds of the variant's step time over BGK's alongside

@@ -83,7 +83,7 @@ FixLbImb::FixLbImb(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   restart_peratom = 1;
   comm_reverse = kHydroValues;
   create_attribute = 1;
-  just_created = 0;  // keep held forces through Modify::setup's set_arrays (LIGGGHTS-3.8.md)
+  just_created = 0;  // else LIGGGHTS 3.8's Modify::setup calls set_arrays on every atom
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);

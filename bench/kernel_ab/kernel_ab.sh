@@ -3,7 +3,7 @@
 # "Comparing kernel versions"). Here the same binary run twice a few minutes apart can differ by
 # 30% (the shared core's state moves within minutes); identical variants alternated in one
 # process agreed within ~2% on the cache-resident block and within ~7 points of LES cost on
-# 128^3 (2026-12-14). Repeat a comparison before trusting a difference.
+# 128^3. Repeat a comparison before trusting a difference.
 #
 #   bench/kernel_ab/kernel_ab.sh [--rounds N] [--features LIST] NAME=INCLUDE_DIR[:FLAGS] ...
 #

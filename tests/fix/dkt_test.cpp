@@ -22,8 +22,8 @@ const std::string script = std::string(BPLBM_EXAMPLES) + "/dkt/in.dkt";
 constexpr double radius = 1.0e-3;  // both discs, as in in.dkt
 
 // IMB coupling is first order in dx, so the error at 10 cells per diameter is about twice the
-// one at 20 and their difference is about the 20-cell error, which REFERENCES.md's resolution
-// guide bounds by 5% (~20 cells per diameter: <= 5% force error).
+// one at 20 and their difference is about the 20-cell error, <= 5% at ~20 cells per diameter
+// (the IMB cases of doc/lbm_imb.md, "Validation": within 4% from 20 cells per diameter).
 constexpr double resolution_tolerance = 0.05;
 
 // The rows of in.dkt's dkt_trajectory.csv: t, x1, y1, x2, y2, vx1, vy1, vx2, vy2 (SI units).

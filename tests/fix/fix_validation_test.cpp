@@ -36,7 +36,7 @@ namespace {
 const std::string settling = examples + "/settling_disc_faxen/in.settling_disc";
 
 // A disc settling midway between walls 4 diameters apart at Re ~ 0.003, 20 cells per diameter:
-// terminal velocity within 3% of Faxen's wall-corrected Stokes value (REFERENCES.md).
+// terminal velocity within 3% of Faxen's wall-corrected Stokes value (formula in the input).
 TEST(FixLbImb, SettlingDiscMatchesFaxen) {
   bplbm::Stopwatch clock;
   const auto run = bplbm_test::run_bplbm("faxen", settling, {{"t_end", "0.1"}});

@@ -31,7 +31,7 @@ inline lbm::FluidConfig flow_config(const FlowCase& c) {
   return config;
 }
 
-// Taylor–Green vortex in the x-y plane (REFERENCES.md), uniform along z:
+// Taylor–Green vortex in the x-y plane (Taylor & Green 1937), uniform along z:
 // u = -U cos(kx x) sin(ky y), v = U sin(kx x) cos(ky y), p = -rho U^2/4 (cos 2kx x + cos 2ky y).
 template <class L>
 void setup_taylor_green(lbm::Solver<L>& solver, const std::array<int, 3>& n) {

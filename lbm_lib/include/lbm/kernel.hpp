@@ -137,7 +137,7 @@ struct RowSpans {
 // of a pack is read from and written back to the same W slots, the pack's own line in a local
 // step and the slots one neighbour over in a shift step (unaligned by one cell where c_x != 0).
 // Each pack prefetches the slots it will use `prefetch_lines` later: the hardware prefetcher
-// alone does not keep Q streams fed (D3Q19 double: 1.15x faster with it, measured on AMD Zen).
+// alone does not keep Q in-place streams fed (doc/lbm_core.md, "What bounds the speed").
 // Plain unaligned loads in the shift step: a load that only partly overlaps the pending store
 // of the previous pack (two aligned lines joined, as a two-buffer pull may use) stalls on store
 // forwarding (D2Q9 double: shift step at half the local step's speed).
