@@ -122,7 +122,8 @@ LBM_INLINE void opaque(V& v) {
 // Loads a pack once into a register: opaque() hides where the value came from, so the
 // compiler cannot fold the load again into each arithmetic use as a memory operand. GCC 12
 // does that under register pressure, and an unaligned pack that crosses a cache line (every
-// pull with c_x != 0) costs far more per load than the arithmetic.
+// pull with c_x != 0) costs far more per load than the arithmetic: each population is then
+// read several times per pack.
 template <class V, class T>
 LBM_INLINE V load_once(const T* p) {
   V v = load<V>(p);
