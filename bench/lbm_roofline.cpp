@@ -206,10 +206,10 @@ class LatticeBench {
         suffix_(suffix),
         ghost_fill_(ghost_fill),
         block_(n),
-        fill_({true, true, true}, lbm::GhostPopulations::crossing),
-        yz_fill_({false, true, true}, lbm::GhostPopulations::crossing) {
+        fill_({true, true, true}, lbm::GhostPopulations::crossing) {
+    if (ghost_fill_) seam_.configure({true, true, true}, lbm::GhostPopulations::crossing);
     spans_.build(block_);
-    if (ghost_fill_) spans_.add_x_seam(block_, {true, true, true});
+    seam_.build(block_, spans_);
     for (const Variant& v : variants) {
       if (only_bgk && std::strcmp(v.name, "bgk") != 0) continue;
       lbm::FluidConfig c;
@@ -328,11 +328,11 @@ class LatticeBench {
   };
 
   // As Solver::step for a periodic box: the sweep handles the x seam, so the fill leaves x out
-  // in a shift step and in a local step after one (x_images_).
+  // in a shift step and in a local step after one.
   void step(const Case& k) {
-    if (ghost_fill_) (block_.shift_step() || x_images_ ? yz_fill_ : fill_).fill(block_);
-    x_images_ = ghost_fill_ && block_.shift_step();
+    if (ghost_fill_) seam_.fill(block_, fill_);
     k.kernel(block_, spans_, k.relaxation);
+    seam_.end_step(block_);
     block_.swap();
   }
 
@@ -341,8 +341,8 @@ class LatticeBench {
   const char* suffix_;
   bool ghost_fill_;
   lbm::Block<L, T> block_;
-  lbm::PeriodicGhostFill<L, T> fill_, yz_fill_;
-  bool x_images_ = false;
+  lbm::PeriodicGhostFill<L, T> fill_;
+  lbm::XSeam<L, T> seam_;
   lbm::RowSpans spans_;
   std::vector<Case> cases_;
 };

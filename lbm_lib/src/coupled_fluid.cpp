@@ -23,7 +23,7 @@ class CoupledFluidOn final : public CoupledFluid {
       throw std::invalid_argument("lbm::CoupledFluid: remap_tolerance = " +
                                   std::to_string(setup.remap_tolerance) + " must be finite");
     imb_.set_remap_tolerance(setup.remap_tolerance);
-    solver().add_sweep([this](Solver<L>& s) { apply_sources(s); });  // after the IMB sweep
+    solver().add_sweep([this](Block<L>& block) { apply_sources(block); });  // after the IMB sweep
   }
 
   const char* lattice_name() const override { return L::name; }
@@ -156,8 +156,7 @@ class CoupledFluidOn final : public CoupledFluid {
   }
 
   // Runs after the collide-stream sweep, on the new (dst) populations of the source cells.
-  void apply_sources(Solver<L>& s) {
-    auto& block = s.block();
+  void apply_sources(Block<L>& block) {
     for (std::size_t k = 0; k < sources_.size(); ++k) {
       const FluidSource& source = sources_[k];
       double added = 0;

@@ -54,9 +54,10 @@ Reference reference_step(const lbm::Solver<L>& fluid, const std::vector<double>&
     lbm::cell::velocity<F::forcing>(rho, j, p.force, 1.0, u);
     double m[3];
     lbm::cell::momentum<F::forcing>(j, p.force, 1.0, m);
-    double omega = 1.0 / p.tau;
-    if constexpr (F::les) omega = lbm::cell::smagorinsky_rates<L, F>(f, rho, m, p).omega;
-    lbm::cell::relax<L, F>(out, rho, u, omega, p);
+    const auto rates =
+        F::les ? lbm::cell::smagorinsky_rates<L, F>(f, rho, m, p) : lbm::cell::rates_of_tau<F>(p);
+    const double omega = rates.omega;
+    lbm::cell::relax<L, F>(out, rho, u, rates, p);
     if (covered[cell] >= 0) {
       const auto& cc = coverage.cells()[covered[cell]];
       lbm::cell::equilibrium<L>(rho, u, feq);
@@ -179,7 +180,7 @@ TEST(ImbSweep, MatchesShareByShareOperator3DTrtLesForcing) {
 }
 
 // Covered cells on the periodic x seam: the solver's x seam copies the x ghosts of their rows
-// (RowSpans::seam_copies) instead of filling all x ghosts; several steps of both kinds give bit
+// (XSeam::build) instead of filling all x ghosts; several steps of both kinds give bit
 // for bit the state and loads of a run whose ghost fill wraps x every step.
 TEST(ImbSweep, SeamCopiesMatchTheFullXFill) {
   lbm::FluidConfig config;
@@ -195,7 +196,7 @@ TEST(ImbSweep, SeamCopiesMatchTheFullXFill) {
     imb.set_particles({particle(1, {1.7, 30.2, 0}, 4.1, {0.0, 0.02, 0}, {0, 0, 0.001}),
                        particle(2, {43.5, 9.0, 0}, 3.2, {0.01, 0, 0}, {0, 0, -0.002})});
     fluid->run(7);
-    EXPECT_EQ(fluid->spans().seam_copies.empty(), full_fill);
+    EXPECT_EQ(fluid->x_seam().copies_ghosts(), !full_fill);
     loads = imb.loads();
     return fluid;
   };

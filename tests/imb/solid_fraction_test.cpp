@@ -221,20 +221,25 @@ TEST(Coverage, OverlappingParticlesShareCellsWithTotalCappedAtOne) {
   EXPECT_GT(covered_total(map), 2.0 * pi * r * r - 1.0);  // the lens is tiny
 }
 
-TEST(Coverage, RowSpansListEveryCoveredCellOnce) {
+// The per-cell view the IMB maps its packs from: every covered cell once, in row order
+// (increasing k, j, i), with a positive fraction.
+TEST(Coverage, CellsListEveryCoveredCellOnceInRowOrder) {
   const Domain domain{{30, 30, 1}, {false, false, false}};
   Coverage<2> map;
   map.build(domain, {particle_at(10.3, 10.1, 0, 4.2), particle_at(20.0, 12.0, 0, 3.1)});
-  std::size_t in_spans = 0;
-  for (const auto& span : map.spans()) {
-    EXPECT_LT(span.i_begin, span.i_end);
-    in_spans += span.i_end - span.i_begin;
+  const auto& cells = map.cells();
+  ASSERT_FALSE(cells.empty());
+  auto row_order = [](const std::array<int, 3>& c) { return std::array<int, 3>{c[2], c[1], c[0]}; };
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    EXPECT_GT(cells[c].fraction, 0.0);
+    if (c > 0) {
+      EXPECT_LT(row_order(cells[c - 1].cell), row_order(cells[c].cell)) << "cell " << c;
+    }
   }
-  EXPECT_EQ(in_spans, map.cells().size());
   Coverage<2> none;
   none.build(domain, {});
   EXPECT_TRUE(none.empty());
-  EXPECT_TRUE(none.spans().empty());
+  EXPECT_TRUE(none.cells().empty());
 }
 
 TEST(Coverage, RejectsBadParticles) {

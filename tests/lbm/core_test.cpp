@@ -208,7 +208,7 @@ void expect_guo_forcing_matches_definition() {
     double collided[L::Q], source[L::Q];
     std::copy(f, f + L::Q, collided);
     const auto rates = F::les ? lbm::cell::smagorinsky_rates<L, F>(f, cell.rho, cell.m, p)
-                              : lbm::cell::rates_of_tau<F>(p.tau, p);
+                              : lbm::cell::rates_of_tau<F>(p);
     for (int q = 0; q < L::Q; ++q) {
       double cu = 0, cf = 0, uf = 0;
       for (int a = 0; a < L::D; ++a) {
@@ -381,7 +381,7 @@ TEST(Guard, NamesStepAndGlobalCell) {
     EXPECT_NE(std::string(e.what()).find("step 5"), std::string::npos) << e.what();
   }
   lbm::Solver<lbm::D2Q9> nan_case({8, 8, 1}, c);
-  nan_case.block().src(0)[nan_case.block().index(2, 6)] = std::nan("");
+  nan_case.modify_populations([](auto& b) { b.src(0)[b.index(2, 6)] = std::nan(""); });
   try {
     nan_case.check_stability();
     FAIL() << "NaN not reported";
@@ -533,7 +533,7 @@ TEST(Halo, CrossingPopulationsSuffice) {
         }
 }
 
-// The sweep handles the periodic x seam itself (RowSpans::add_x_seam) and the ghost fill leaves x
+// The sweep handles the periodic x seam itself (lbm::XSeam) and the ghost fill leaves x
 // out; the state equals that of a separate fill of the x ghosts before every sweep (a custom
 // ghost fill, which the Solver leaves as it is), after local and after shift steps: all axes
 // periodic with TRT, LES and forcing and an x extent that is not a whole number of SIMD packs;
@@ -583,9 +583,9 @@ void expect_x_seam_matches_fill(const lbm::Extent& n, bool walls, CollisionModel
   for (int steps : {1, 24}) {  // ends after a local step, then after a shift step
     seam->run(steps);
     filled->run(steps);
-    EXPECT_FALSE(seam->spans().seam_reads.empty());
-    EXPECT_TRUE(filled->spans().seam_reads.empty());
-    EXPECT_TRUE(seam->spans().seam_copies.empty());
+    EXPECT_TRUE(seam->x_seam().on());
+    EXPECT_FALSE(filled->x_seam().on());
+    EXPECT_FALSE(seam->x_seam().copies_ghosts());
     expect_same("run");
   }
   // A cell set between a shift and a local step: its image must come from a fill.
@@ -596,6 +596,16 @@ void expect_x_seam_matches_fill(const lbm::Extent& n, bool walls, CollisionModel
   seam->run(3);
   filled->run(3);
   expect_same("after set_equilibrium");
+  // The same for a write through modify_populations after a shift step.
+  if (seam_solver.block().shift_step()) {
+    seam->run(1);
+    filled->run(1);
+  }
+  for (auto* s : {seam.get(), filled.get()})
+    s->modify_populations([&](auto& b) { b.src(1)[b.index(0, 2, 0)] *= 1.01; });
+  seam->run(3);
+  filled->run(3);
+  expect_same("after modify_populations");
 }
 
 TEST(Halo, XSeamInSweepMatchesSeparateFill) {

@@ -8,12 +8,29 @@
 
 #include "flow_cases.hpp"
 #include "lbm/imb/immersed_boundary.hpp"
-#include "lbm/mpi/particle_loads.hpp"
 #include "validation_result.hpp"
 
 namespace {
 
 using lbm::mpi::Communicator;
+
+// The partial loads of every rank summed over all ranks (every rank maps the same particles in
+// the same order).
+std::vector<lbm::imb::ParticleLoad> summed_over_ranks(const Communicator& comm,
+                                                      std::vector<lbm::imb::ParticleLoad> loads) {
+  std::vector<double> values;
+  for (const auto& load : loads) {
+    values.insert(values.end(), load.force.begin(), load.force.end());
+    values.insert(values.end(), load.torque.begin(), load.torque.end());
+  }
+  comm.sum_in_place(values);
+  for (std::size_t p = 0; p < loads.size(); ++p)
+    for (int d = 0; d < 3; ++d) {
+      loads[p].force[d] = values[6 * p + d];
+      loads[p].torque[d] = values[6 * p + 3 + d];
+    }
+  return loads;
+}
 
 struct Run {
   std::vector<lbm::imb::ParticleLoad> loads;
@@ -38,7 +55,7 @@ Run run(const Communicator& comm, const std::array<int, 3>& size,
   imb.set_particles(particles);
   fluid.run(steps);
   fluid.checkpoint(file);
-  return {lbm::mpi::sum_loads(comm, imb.loads()), file};
+  return {summed_over_ranks(comm, imb.loads()), file};
 }
 
 template <class L>

@@ -82,7 +82,7 @@ Timing time_run(const Communicator& comm, const std::array<int, 3>& n, int cut_a
   for (int i = 0; i < 10; ++i) {
     comm.barrier();
     const double before = fluid->halo().seconds();
-    fluid->halo().fill(fluid->solver().block());
+    fluid->solver().modify_populations([&](auto& block) { fluid->halo().fill(block); });
     aligned += fluid->halo().seconds() - before;
   }
   t.aligned_halo_fraction = comm.max(aligned / 10 / (t.seconds / steps));

@@ -129,13 +129,6 @@ LBM_INLINE void equilibrium(const V& rho, const V* u, V* feq) {
   });
 }
 
-// TRT antisymmetric rate from the symmetric one and the magic parameter,
-// Lambda = (tau+ - 1/2)(tau- - 1/2)  (Ginzburg, Verhaeghe & d'Humieres 2008, eq. 11).
-template <class V, class T>
-LBM_INLINE V trt_omega_minus(const V& omega_plus, T magic) {
-  return T(1) / (magic / (T(1) / omega_plus - T(0.5)) + T(0.5));
-}
-
 // The rates of one relaxation: omega = 1/tau (even part) and omega_minus (odd part; = omega
 // for BGK), and the Guo shifts tau - 1/2 per part (see relax). Of type T when the same for
 // every cell (no LES), computed once per sweep; of the pack type per pack with LES.
@@ -144,17 +137,22 @@ struct Rates {
   R omega, omega_minus, shift_even, shift_odd;
 };
 
-// Rates from the relaxation time tau: for TRT tau- - 1/2 = Lambda / (tau - 1/2) (Ginzburg,
-// Verhaeghe & d'Humieres 2008, eq. 11), so omega- = 1 / tau- = (tau - 1/2) / (Lambda + (tau -
-// 1/2) / 2). With LES, smagorinsky_rates() forms the same rates per pack.
+// The rates of the relaxation time tau = (tau0 + root) / 2, tau0 = p.tau: root = tau0 without
+// LES, the Smagorinsky root with it (smagorinsky_rates). TRT takes tau- from the magic parameter
+// Lambda = (tau - 1/2)(tau- - 1/2) (Ginzburg, Verhaeghe & d'Humieres 2008, eq. 11); with
+// twice_shift = 2 (tau - 1/2) = root + tau0 - 1 that is tau- - 1/2 = 2 Lambda / twice_shift and
+// omega- = 2 twice_shift / (twice_shift + 4 Lambda). Each division follows root by one addition
+// (tau0 - 1 + 4 Lambda is a constant): with LES root ends a long chain of dependent operations.
 template <class F, class R, class T>
-LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
+LBM_INLINE Rates<R> rates_of_root(const R& root, const Relaxation<T>& p) {
+  const R twice_shift = root + (p.tau - T(1));
   Rates<R> r;
-  r.omega = T(1) / tau;
-  r.shift_even = tau - T(0.5);
+  r.omega = T(2) / (p.tau + root);
+  r.shift_even = T(0.5) * twice_shift;
   if constexpr (F::model == CollisionModel::trt) {
-    r.shift_odd = p.magic / r.shift_even;
-    r.omega_minus = r.shift_even / (p.magic + T(0.5) * r.shift_even);
+    r.omega_minus =
+        (T(2) * root + T(2) * (p.tau - T(1))) / (root + (p.tau - T(1) + T(4) * p.magic));
+    r.shift_odd = (T(2) * p.magic) / twice_shift;
   } else {
     r.omega_minus = r.omega;
     r.shift_odd = r.shift_even;
@@ -162,26 +160,26 @@ LBM_INLINE Rates<R> rates_of_tau(const R& tau, const Relaxation<T>& p) {
   return r;
 }
 
-// The rates (as rates_of_tau) of the Smagorinsky relaxation time of one cell (Hou, Sterling,
-// Chen & Doolen 1996, eq. 14), tau = (tau0 + sqrt(tau0^2 + 18 sqrt(2) Cs^2 |Pi_neq| / rho)) / 2,
+// The rates of tau = p.tau, the same for every cell (no LES).
+template <class F, class T>
+LBM_INLINE Rates<T> rates_of_tau(const Relaxation<T>& p) {
+  return rates_of_root<F>(p.tau, p);
+}
+
+// The rates (rates_of_root) of the Smagorinsky relaxation time of one cell (Hou, Sterling, Chen
+// & Doolen 1996, eq. 14), tau = (tau0 + sqrt(tau0^2 + 18 sqrt(2) Cs^2 |Pi_neq| / rho)) / 2,
 // Pi_neq = sum_q c_q c_q f_q - (rho cs2 I + rho u u), which equals sum_q c_q c_q (f_q - f_q^eq)
-// for the second-order equilibrium; m = rho u is the momentum (momentum()).
-// With LES these rates lie on the path from each pack's loads to its stores, two square roots
-// and a division of ~20 cycles each in series, so the steps are arranged for a short chain:
-// - rho Pi_neq = rho (Pi - cs2 rho I) - m m needs no 1/rho, and |Pi_neq| / rho =
-//   |rho Pi_neq| / rho^2 uses the 1/rho of velocity() (one division serves both);
-// - after root = sqrt(tau0^2 + ...) only one addition precedes each division:
-//   omega = 2 / (tau0 + root), and with twice_shift = root + tau0 - 1 = 2 (tau - 1/2) for TRT
-//   omega- = 2 twice_shift / (twice_shift + 4 Lambda), tau- - 1/2 = 2 Lambda / twice_shift
-//   (rates_of_tau's formulas).
-// In 2D the z components (zz, xz, yz) vanish and are left out.
+// for the second-order equilibrium; m = rho u is the momentum (momentum()). These rates lie on
+// the path from each pack's loads to its stores, so the chain is kept short: rho Pi_neq =
+// rho (Pi - cs2 rho I) - m m needs no 1/rho, and |Pi_neq| / rho = |rho Pi_neq| / rho^2 reuses
+// one 1/rho. In 2D the z components (zz, xz, yz) vanish and are left out.
 template <class L, class F, class V, class T>
 LBM_INLINE Rates<V> smagorinsky_rates(const V* f, const V& rho, const V* m,
                                       const Relaxation<T>& p) {
   // Pi_ab = sum_q c_a c_b f_q from the pair sums f_q + f_opp (even in c; shared with moments()),
   // grouped by the axes a pair moves along (bit a of g set where c_a != 0): Pi_aa adds up the
   // groups that hold axis a, Pi_ab (a != b) the signed sums c_a c_b (f_q + f_opp) of the groups
-  // that hold both. D3Q19: 12 additions for the six components.
+  // that hold both, so each pair sum is added once per group rather than once per component.
   const V e = empty_sum<V>();
   V axis_group[8], signed_group[8][3];  // signed: xy xz yz
   for (int g = 0; g < 8; ++g) {
@@ -223,31 +221,7 @@ LBM_INLINE Rates<V> smagorinsky_rates(const V* f, const V& rho, const V* m,
   const V inv_rho = T(1) / rho;
   const T c = T(18) * T(1.4142135623730951) * p.smagorinsky * p.smagorinsky;
   const V root = simd::sqrt(p.tau * p.tau + norm * (c * (inv_rho * inv_rho)));
-  const V twice_shift = root + (p.tau - T(1));
-  Rates<V> r;
-  r.omega = T(2) / (p.tau + root);
-  r.shift_even = T(0.5) * twice_shift;
-  if constexpr (F::model == CollisionModel::trt) {
-    r.omega_minus =
-        (T(2) * root + T(2) * (p.tau - T(1))) / (root + (p.tau - T(1) + T(4) * p.magic));
-    r.shift_odd = (T(2) * p.magic) / twice_shift;
-  } else {
-    r.omega_minus = r.omega;
-    r.shift_odd = r.shift_even;
-  }
-  return r;
-}
-
-// Rates from omega = 1/tau.
-template <class F, class V, class T>
-LBM_INLINE Rates<V> rates_of_omega(const V& omega, const Relaxation<T>& p) {
-  Rates<V> r{omega, omega, V{}, V{}};
-  if constexpr (F::model == CollisionModel::trt) r.omega_minus = trt_omega_minus(omega, p.magic);
-  if constexpr (F::forcing) {
-    r.shift_even = T(1) / omega - T(0.5);
-    r.shift_odd = T(1) / r.omega_minus - T(0.5);
-  }
-  return r;
+  return rates_of_root<F>(root, p);
 }
 
 // Guo forcing (Guo, Zheng & Shi 2002, eq. 20), S_q = w_q [(c_q - u)/cs2 + (c_q.u) c_q/cs2^2] . F,
@@ -270,14 +244,13 @@ LBM_INLINE V guo_density_moment(const V* u, const T* force) {
 // even part with omega, the odd part with omega_minus.
 // Forcing with the rates of the sweep (no LES): the equilibrium of the moments shifted by the
 // Guo source (guo_density_moment), z = rho base + k+ Z_G, c c : (rho u u + k+ (u F + F u)) =
-// (c.u) (c.w) with w = rho u + 2 k+ F, and c . (rho u + k- F) = c.v: per pair at most two
-// additions beyond the unforced equilibrium instead of the source's own terms (D3Q19 pack
-// BGK+force 497 -> 458 instructions, TRT+force 535 -> 485). With LES the shifts arrive last, so
-// the source parts (the equilibrium form of the Guo moments) are added to the equilibrium parts.
+// (c.u) (c.w) with w = rho u + 2 k+ F, and c . (rho u + k- F) = c.v, so the source costs at
+// most two additions per pair beyond the unforced equilibrium. With LES the shifts arrive last,
+// so the source parts (the equilibrium form of the Guo moments) are added to the equilibrium
+// parts instead.
 // TRT with the rates of the sweep is written as f_q' = keep f_q + cross f_opp + omega eq_even +
-// omega- eq_odd, keep = 1 - (omega + omega-)/2, cross = (omega- - omega)/2: 6 operations per
-// pair instead of 10, and GCC no longer spills the D3Q19 pack (21 vector spills per pack before,
-// 2 after; the in-cache TRT sweep +28..31% -> +5..9% over BGK). With LES the rates arrive last,
+// omega- eq_odd, keep = 1 - (omega + omega-)/2, cross = (omega- - omega)/2: fewer operations
+// per pair and fewer live registers than the even / odd form. With LES the rates arrive last,
 // so the form with the fewest operations after them is kept.
 template <class L, class F, class V, class T, class R>
 LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
@@ -323,8 +296,8 @@ LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
         f[q] += rates.omega * (eq_even + eq_odd - f[q]);
         f[o] += rates.omega * (eq_even - eq_odd - f[o]);
       } else if constexpr (F::les) {  // rates per pack: fewest operations after the rates
-        // The pair's sum and difference afresh: reusing those of moments() kept 18 of them in
-        // registers through the LES chain (D3Q19 TRT+LES pack: 26 vector spills, 7 now).
+        // The pair's sum and difference afresh: reusing those of moments() would keep them in
+        // registers through the LES chain and spill.
         V fq = f[q], fo = f[o];
         simd::opaque(fq);
         simd::opaque(fo);
@@ -342,14 +315,8 @@ LBM_INLINE void relax(V* f, const V& rho, const V* u, const Rates<R>& rates,
   });
 }
 
-// The same with the rates of omega = 1/tau (already Smagorinsky-corrected when LES is on).
-template <class L, class F, class V, class T>
-LBM_INLINE void relax(V* f, const V& rho, const V* u, const V& omega, const Relaxation<T>& p) {
-  relax<L, F>(f, rho, u, rates_of_omega<F>(omega, p), p);
-}
-
 // The full collision of one cell (or one pack of cells) in place: moments, velocity with the
-// Guo half-force shift, optional Smagorinsky time, relaxation. `fixed` = rates_of_tau(p.tau):
+// Guo half-force shift, optional Smagorinsky time, relaxation. `fixed` = rates_of_tau(p):
 // the rates without LES, which a sweep computes once.
 template <class L, class F, class V, class T>
 LBM_INLINE void collide(V* f, const Relaxation<T>& p, const Rates<T>& fixed) {
@@ -366,7 +333,7 @@ LBM_INLINE void collide(V* f, const Relaxation<T>& p, const Rates<T>& fixed) {
 
 template <class L, class F, class V, class T>
 LBM_INLINE void collide(V* f, const Relaxation<T>& p) {
-  collide<L, F>(f, p, rates_of_tau<F>(p.tau, p));
+  collide<L, F>(f, p, rates_of_tau<F>(p));
 }
 
 }  // namespace cell

@@ -19,33 +19,15 @@ namespace lbm {
 
 // Per-row lists of [x0, x1) intervals of cells the bulk sweep updates (flag == fluid).
 // Rows are numbered r = y + ny * z. Built once per flag change, never per step.
-//
-// Optionally the periodic x seam (add_x_seam), for a block whose x axis wraps onto itself: in
-// a shift step the sweep then reads a population that crosses x = 0 or x = nx from its periodic
-// image (x = nx - 1 for the ghost x = -1, x = 0 for x = nx) instead of the ghost, and writes
-// the populations that leave through x = nx or x = -1 to their images too, where the next
-// (local) step reads them: the ghost fill can leave x out in both steps (it was 10% of a 128^3
-// D3Q19 step: one element per row and population, two cache lines each, in a pass of its
-// own). Safe in place: an image slot is read and written only by the one seam cell that also
-// owns it in the AA pattern (the cell that would update it is a ghost).
 struct RowSpans {
   struct Span {
     int x0, x1;
   };
   std::vector<Index> row_begin;  // spans of row r: [row_begin[r], row_begin[r + 1])
   std::vector<Span> spans;
-  // Seam: per row, bit q set = in a shift step read population q (c_x != 0) from its image;
-  // empty = no seam. A clear bit leaves the ghost to the boundaries (a wall ghost row, a solid
-  // ghost cell).
+  // The periodic x seam (x_seam.hpp; XSeam::build fills it): per row, bit q set = in a shift step
+  // read population q (c_x != 0) from its image; empty = no seam.
   std::vector<std::uint32_t> seam_reads;
-  // Where a cell at x = 0 or nx - 1 is neither swept nor solid (an IMB-covered cell), the
-  // x ghosts of its row and the neighbouring rows, as copies ghost <- source of one population
-  // (in src terms), made before each step by copy_seam_ghosts() in place of the x fill.
-  struct GhostCopy {
-    Index ghost, source;
-    int q;
-  };
-  std::vector<GhostCopy> seam_copies;
 
   template <class B>
   void build(const B& block) {
@@ -53,7 +35,6 @@ struct RowSpans {
     row_begin.assign(1, 0);
     spans.clear();
     seam_reads.clear();
-    seam_copies.clear();
     for (int z = 0; z < nz; ++z)
       for (int y = 0; y < ny; ++y) {
         const std::uint8_t* fl = block.flags() + block.index(0, y, z);
@@ -70,66 +51,6 @@ struct RowSpans {
       }
   }
   Index rows() const { return static_cast<Index>(row_begin.size()) - 1; }
-
-  // The seam of a block whose x axis is periodic and not decomposed. `periodic_rows[a]`
-  // (a = 1, 2): whether the ghost rows of axis a hold neighbour state (periodic) rather than
-  // boundary populations.
-  template <class B>
-  void add_x_seam(const B& block, std::array<bool, 3> periodic_rows) {
-    using L = typename B::Lattice;
-    static_assert(L::Q <= 32, "one bit per population");
-    const int n[3] = {block.nx(), block.ny(), block.nz()};
-    seam_reads.assign(static_cast<std::size_t>(rows()), 0);
-    seam_copies.clear();
-    std::vector<bool> open_seam(static_cast<std::size_t>(rows()), false);
-    const std::uint8_t* flags = block.flags();
-    for (int z = 0; z < n[2]; ++z)
-      for (int y = 0; y < n[1]; ++y) {
-        const Index r = y + Index(n[1]) * z;
-        for (int q = 0; q < L::Q; ++q) {
-          const int cx = L::c[q][0], ys = y - L::c[q][1], zs = z - L::c[q][2];
-          const bool row_y = (ys >= 0 && ys < n[1]) || periodic_rows[1];
-          const bool row_z = (zs >= 0 && zs < n[2]) || periodic_rows[2];
-          if (cx != 0 && row_y && row_z && flags[block.index(cx > 0 ? -1 : n[0], ys, zs)] != solid)
-            seam_reads[r] |= 1u << q;
-        }
-        for (const int x : {0, n[0] - 1}) {
-          bool swept = flags[block.index(x, y, z)] == solid;
-          for (Index k = row_begin[r]; k < row_begin[r + 1]; ++k)
-            swept = swept || (spans[k].x0 <= x && x < spans[k].x1);
-          if (!swept) open_seam[static_cast<std::size_t>(r)] = true;
-        }
-      }
-    // Rows next to an open seam (within one cell in y and z, periodic ones wrapping): their x
-    // ghosts are copied as the x fill would (the y and z fill then carries them into the ghost
-    // rows).
-    auto wrap = [](int i, int m, bool periodic) { return periodic ? (i + m) % m : i; };
-    for (int z = 0; z < n[2]; ++z)
-      for (int y = 0; y < n[1]; ++y) {
-        bool near = false;
-        for (int dz = L::D == 3 ? -1 : 0; dz <= (L::D == 3 ? 1 : 0); ++dz)
-          for (int dy = -1; dy <= 1; ++dy) {
-            const int yy = wrap(y + dy, n[1], periodic_rows[1]);
-            const int zz = wrap(z + dz, n[2], periodic_rows[2]);
-            if (yy >= 0 && yy < n[1] && zz >= 0 && zz < n[2])
-              near = near || open_seam[static_cast<std::size_t>(yy + Index(n[1]) * zz)];
-          }
-        if (!near) continue;
-        for (int q = 0; q < L::Q; ++q) {
-          const int cx = L::c[q][0];
-          if (cx != 0)
-            seam_copies.push_back({block.index(cx > 0 ? -1 : n[0], y, z),
-                                   block.index(cx > 0 ? n[0] - 1 : 0, y, z), q});
-        }
-      }
-  }
-
-  // The x ghost copies of the open seam rows (seam_copies), as PeriodicGhostFill would make
-  // them; before the y and z fill.
-  template <class B>
-  void copy_seam_ghosts(B& block) const {
-    for (const GhostCopy& c : seam_copies) block.src(c.q)[c.ghost] = block.src(c.q)[c.source];
-  }
 };
 
 // Updates every cell listed in `spans`: reads block.src(), writes block.dst(). Does not swap.
@@ -162,7 +83,7 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
   parallel_region(block.worth_threads(), [&] {
     // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
     const Relaxation<T> p = relaxation;
-    const cell::Rates<T> rates = cell::rates_of_tau<F>(p.tau, p);
+    const cell::Rates<T> rates = cell::rates_of_tau<F>(p);
 #pragma omp for schedule(static)
     for (Index r = 0; r < rows; ++r) {
       const Index row = block.index(0, static_cast<int>(r % ny), static_cast<int>(r / ny));
@@ -178,7 +99,7 @@ void collide_stream(Block<L, T>& block, const RowSpans& spans, const Relaxation<
       // get full stores, the part packs at either end masked ones. One copy of the collision
       // serves both, so that every cell sees the same instructions (floating-point contraction
       // included) wherever the span and pack boundaries fall: results do not depend on the block
-      // decomposition. The seam (RowSpans::add_x_seam) adds to the pack of x = 0 and to the one
+      // decomposition. The seam (x_seam.hpp) adds to the pack of x = 0 and to the one
       // of x = nx - 1 (its lane `seam_lane`) the loads from and stores to the periodic images.
       for (Index s = spans.row_begin[r]; s < spans.row_begin[r + 1]; ++s) {
         const int x0 = spans.spans[s].x0, x1 = spans.spans[s].x1;

@@ -10,5 +10,6 @@
 #include "lbm/lattice.hpp"
 #include "lbm/solver.hpp"
 #include "lbm/units.hpp"
+#include "lbm/x_seam.hpp"
 
 #endif

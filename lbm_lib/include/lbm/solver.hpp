@@ -1,7 +1,10 @@
 // A lattice Boltzmann fluid on one block: configuration, boundaries, time loop, macroscopic
 // fields and the instability guard. One step reads like the algorithm:
-//   ghost fill of src (periodic or halo exchange) -> boundary populations into src ->
-//   bulk collide-stream src -> dst over the fluid spans -> extra sweeps (IMB) -> swap.
+//   ghost fill of src (periodic or halo exchange; x left to the sweep's seam, XSeam, where it
+//   can be) -> boundary populations into src -> bulk collide-stream src -> dst over the fluid
+//   spans -> extra sweeps (IMB) -> swap.
+// Populations change only in a step or through the calls that say so (initialize,
+// set_equilibrium, modify_populations), so the x seam knows when its images are current.
 // With halo overlap (a ghost fill that sends messages, HaloOverlap) the bulk sweep is split:
 //   start the ghost fill -> sweep the interior -> finish the fill -> boundaries ->
 //   sweep the border -> extra sweeps -> swap,
@@ -28,6 +31,7 @@
 #include "lbm/collision.hpp"
 #include "lbm/halo.hpp"
 #include "lbm/kernel.hpp"
+#include "lbm/x_seam.hpp"
 
 namespace lbm {
 
@@ -119,17 +123,16 @@ class InstabilityError : public std::runtime_error {
 // kMaxOverlapBorderShare of the swept cells are left to the border sweep). A fill without
 // messages (one rank) never overlaps.
 enum class HaloOverlap { automatic, on, off };
-// Measured (doc/lbm_io_mpi.md, mpi_scaling_benchmark on 2 ranks): overlap gained where the
-// border was 0.4-3.3 % of the cells (D2Q9 1024^2 cut in y or x, D3Q19 128^3 cut in z) and lost
-// (steps 1.3-1.6x slower) where it was 27 % (D3Q19 128^3 cut in x: the border is the first and
-// last SIMD pack of every row, swept apart from the rest).
+// A border of a few percent gains, one of a quarter of the cells loses: a cut in x makes the
+// first and last SIMD pack of every row border, swept apart from the rest (doc/lbm_io_mpi.md).
 constexpr double kMaxOverlapBorderShare = 0.1;
 
 template <class L, class T = double>
 class Solver {
  public:
   using BlockType = Block<L, T>;
-  using Sweep = std::function<void(Solver&)>;
+  // An extra sweep (add_sweep): reads the block's src, writes its dst.
+  using Sweep = std::function<void(BlockType&)>;
 
   Solver(const Extent& global, const FluidConfig& config)
       : Solver(global, config, Box{{0, 0, 0}, {global[0], global[1], global[2]}}) {}
@@ -174,11 +177,14 @@ class Solver {
     solid_dirty_ = true;
     dirty_ = true;
   }
-  // Call after editing block().flags() directly (solid cells: boundary lists are rebuilt).
-  void update_flags() { dirty_ = true; }
-  // Call after changing only which fluid cells are `excluded` (e.g. the IMB's covered cells,
-  // every coupling step): just the row spans are rebuilt, a byte scan of the flags.
-  void update_excluded() { spans_dirty_ = true; }
+  // Changes which fluid cells are `excluded` (e.g. the IMB's covered cells, every coupling
+  // step): `edit(flags)` sets flags[block().index(x, y, z)] to fluid or excluded; before the next
+  // step just the row spans are rebuilt, a byte scan of the flags.
+  template <class Edit>
+  void update_excluded(Edit&& edit) {
+    edit(block_.flags());
+    spans_dirty_ = true;
+  }
 
   // Replaces the periodic ghost fill, e.g. by an MPI halo exchange.
   void set_ghost_fill(std::unique_ptr<GhostFill<L, T>> fill) {
@@ -197,10 +203,10 @@ class Solver {
   }
   // Adds a sweep run after the bulk sweep, before the swap (reads src, writes dst).
   // `SweepPulls::excluded_cells`: it pulls only for excluded cells, whose x ghosts the x seam
-  // copies (RowSpans::seam_copies); `any`: the x fill runs every step.
+  // copies; `any`: the x fill runs every step.
   void add_sweep(Sweep sweep, SweepPulls pulls = SweepPulls::any) {
     sweeps_.push_back(std::move(sweep));
-    sweeps_need_x_ghosts_ = sweeps_need_x_ghosts_ || pulls == SweepPulls::any;
+    if (pulls == SweepPulls::any) x_seam_.fill_x_every_step();
   }
 
   // Sets every cell to the equilibrium of (rho, u) given by `init(gx, gy, gz, rho, u)`.
@@ -232,7 +238,14 @@ class Solver {
     cell::equilibrium<L>(T(rho), uu, eq);
     const Index i = block_.index(x, y, z);
     for (int q = 0; q < L::Q; ++q) block_.src(q)[i] = eq[q];
-    x_images_ = false;
+    x_seam_.populations_written();
+  }
+  // The one way to write populations between steps: calls `write(block)` with the writable
+  // block (src holds the current populations); the next step fills the x ghosts again.
+  template <class Write>
+  decltype(auto) modify_populations(Write&& write) {
+    x_seam_.populations_written();
+    return write(block_);
   }
 
   // --- time loop ---------------------------------------------------------------------------------
@@ -249,12 +262,7 @@ class Solver {
       clock.lap(times_.halo_and_boundaries);
       kernel_(block_, border_, relaxation_);
     } else {
-      if (skips_x_fill()) {
-        spans_.copy_seam_ghosts(block_);
-        yz_fill_->fill(block_);
-      } else {
-        ghost_fill_->fill(block_);
-      }
+      x_seam_.fill(block_, *ghost_fill_);
       boundaries_.apply(block_, relaxation_.force);
       clock.lap(times_.halo_and_boundaries);
       kernel_(block_, spans_, relaxation_);
@@ -262,12 +270,11 @@ class Solver {
     clock.lap(times_.bulk);
     times_.sweeps.resize(sweeps_.size(), 0.0);
     for (std::size_t k = 0; k < sweeps_.size(); ++k) {
-      sweeps_[k](*this);
+      sweeps_[k](block_);
       clock.lap(times_.sweeps[k]);
     }
-    const bool seam_shift = seam_[0] && block_.shift_step();
+    x_seam_.end_step(block_);
     block_.swap();
-    x_images_ = seam_shift && !sweeps_need_x_ghosts_;
     ++time_;
     if (config_.guard_interval > 0 && time_ % config_.guard_interval == 0) check_stability();
   }
@@ -287,19 +294,14 @@ class Solver {
   void reset_step_times() { times_ = {}; }
 
   // --- state -------------------------------------------------------------------------------------
-  // Writable access may change populations: the next step then refills the x seam's images.
-  // Populations written through a reference kept from an earlier call (across step()) are not
-  // seen by that check: call block() again for each round of writes.
-  BlockType& block() {
-    x_images_ = false;
-    return block_;
-  }
+  // Read access; writes go through modify_populations, update_excluded and set_solid.
   const BlockType& block() const { return block_; }
   const FluidConfig& config() const { return config_; }
   const Relaxation<T>& relaxation() const { return relaxation_; }
-  const RowSpans& spans() {
+  // How the sweep handles the periodic x seam (decided by the first step, as halo_overlapped).
+  const XSeam<L, T>& x_seam() {
     refresh();
-    return spans_;
+    return x_seam_;
   }
   const Boundaries<L, T>& boundaries() {
     if (dirty_) prepare();
@@ -446,20 +448,13 @@ class Solver {
     validate(faces_, L::D);
     if (solid_dirty_) mark_solid();
     boundaries_.build(block_, faces_, T(config_.rho0));
-    seam_ = {};
-    yz_fill_.reset();
-    if (!custom_ghost_fill_) {
+    if (custom_ghost_fill_) {
+      x_seam_.turn_off();
+    } else {
       std::array<bool, 3> periodic;
       for (int a = 0; a < 3; ++a) periodic[a] = faces_[2 * a].type == BoundaryType::periodic;
       ghost_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(periodic, ghost_populations());
-      // A periodic x with crossing populations only: the sweep handles the x seam
-      // (RowSpans::add_x_seam) and the fill may leave x out (skips_x_fill). Extrapolated faces
-      // read whole ghost cells before the sweep: there the fill wraps x.
-      if (periodic[0] && ghost_populations() == GhostPopulations::crossing) {
-        seam_ = periodic;
-        yz_fill_ = std::make_unique<PeriodicGhostFill<L, T>>(
-            std::array<bool, 3>{false, periodic[1], periodic[2]}, GhostPopulations::crossing);
-      }
+      x_seam_.configure(periodic, ghost_populations());
     }
     overlapped_ = overlap_ != HaloOverlap::off && ghost_fill_->overlaps();
     if (overlapped_) build_interior_area();
@@ -470,8 +465,8 @@ class Solver {
     dirty_ = false;
   }
 
-  // Brings the lists up to date with the flags: everything after update_flags(), the spans
-  // alone after update_excluded().
+  // Brings the lists up to date with the flags: everything after a change of faces, solids or
+  // ghost fill, the spans alone after update_excluded().
   void refresh() {
     if (dirty_) prepare();
     if (spans_dirty_) build_spans();
@@ -479,8 +474,7 @@ class Solver {
 
   void build_spans() {
     spans_.build(block_);
-    if (seam_[0]) spans_.add_x_seam(block_, seam_);
-    x_images_ = false;
+    x_seam_.build(block_, spans_);
     if (overlapped_) split_spans();
     spans_dirty_ = false;
   }
@@ -563,14 +557,6 @@ class Solver {
     }
   }
 
-  // Whether this step's ghost fill may leave x out: the seam serves every swept cell that pulls
-  // across x, in a shift step by reading the images, in a local step from the images the shift
-  // step before it wrote; the rows next to excluded seam cells get their x ghosts copied
-  // (RowSpans::copy_seam_ghosts). Not where a sweep may pull for other than excluded cells.
-  bool skips_x_fill() const {
-    return seam_[0] && !sweeps_need_x_ghosts_ && (block_.shift_step() || x_images_);
-  }
-
   // Extrapolated faces (velocity, pressure, outflow) read the full state of ghost cells next to
   // them; otherwise a ghost fill only needs the populations that cross into the block.
   GhostPopulations ghost_populations() const {
@@ -621,14 +607,8 @@ class Solver {
   Boundaries<L, T> boundaries_;
   std::unique_ptr<GhostFill<L, T>> ghost_fill_;
   bool custom_ghost_fill_ = false;
-  // The x seam in the sweep: [0] on, [1], [2] whether y, z ghost rows are periodic; yz_fill_
-  // is the ghost fill without x; x_images_: the last step was a seam shift step that wrote
-  // every image the coming local step reads, and nothing has written populations since.
-  std::array<bool, 3> seam_{};
-  std::unique_ptr<GhostFill<L, T>> yz_fill_;
-  bool x_images_ = false;
+  XSeam<L, T> x_seam_;
   std::vector<Sweep> sweeps_;
-  bool sweeps_need_x_ghosts_ = false;  // a sweep added with SweepPulls::any
   void (*kernel_)(BlockType&, const RowSpans&, const Relaxation<T>&) = nullptr;
   bool timing_ = false;
   StepTimes times_;

@@ -9,7 +9,7 @@
 // particle order), so the map is the same for any thread count.
 //
 // The map is a list of runs sorted by row, first cell and particle (runs()); the per-cell view
-// (cells(), shares(), spans()) is built from it on first use after a mapping.
+// (cells(), shares()) is built from it on first use after a mapping.
 //
 // Geometry convention: cell (i, j, k) is the unit square/cube centred at (i, j, k), i.e. it spans
 // [i - 1/2, i + 1/2] per axis, for 0 <= i < size[0] etc. A periodic axis of length L identifies x
@@ -62,12 +62,6 @@ struct CoveredCell {
   double fraction;
   int first;
   int count;
-};
-
-// Cells i_begin <= i < i_end of row (j, k) are covered (in increasing j, k, i order).
-struct RowSpan {
-  int j, k;
-  int i_begin, i_end;
 };
 
 // The cells begin <= i < end of row (j, k) that one periodic image of one particle covers, as
@@ -168,10 +162,6 @@ class Coverage {
   const std::vector<CellShare>& shares() const {
     expand();
     return shares_;
-  }
-  const std::vector<RowSpan>& spans() const {
-    expand();
-    return spans_;
   }
   bool empty() const { return runs_.empty(); }
   // Particles the last build mapped (the others kept their runs).
@@ -447,7 +437,6 @@ class Coverage {
     if (expanded_) return;
     cells_.clear();
     shares_.clear();
-    spans_.clear();
     for (std::size_t row = 0; row + 1 < row_start_.size(); ++row) {
       const std::size_t first = row_start_[row], last = row_start_[row + 1];
       int reach = 0;  // cells before it are done
@@ -459,11 +448,6 @@ class Coverage {
           cells_.push_back(
               {{i, runs_[r].j, runs_[r].k}, total, static_cast<int>(shares_.size()), count});
           shares_.insert(shares_.end(), shares, shares + count);
-          if (!spans_.empty() && spans_.back().j == runs_[r].j && spans_.back().k == runs_[r].k &&
-              spans_.back().i_end == i)
-            ++spans_.back().i_end;
-          else
-            spans_.push_back({runs_[r].j, runs_[r].k, i, i + 1});
         }
         reach = std::max(reach, runs_[r].end);
       }
@@ -494,7 +478,6 @@ class Coverage {
   mutable bool expanded_ = false;
   mutable std::vector<CoveredCell> cells_;
   mutable std::vector<CellShare> shares_;
-  mutable std::vector<RowSpan> spans_;
 };
 
 }  // namespace lbm::imb

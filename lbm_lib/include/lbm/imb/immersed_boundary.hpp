@@ -69,7 +69,8 @@ class ImmersedBoundary {
       : solver_(solver), weighting_(weighting) {
     follow_features();
     // Pulls only for its covered (excluded) cells: the x seam stays with the bulk sweep.
-    solver.add_sweep([this](SolverType&) { (this->*sweep_)(); }, SweepPulls::excluded_cells);
+    solver.add_sweep([this](Block<L, T>& block) { (this->*sweep_)(block); },
+                     SweepPulls::excluded_cells);
   }
   // Selects the sweep for the solver's feature set: call again after Solver::set_body_force.
   void follow_features() {
@@ -91,14 +92,14 @@ class ImmersedBoundary {
     particles_ = std::move(particles);
     Domain domain;
     for (int a = 0; a < 3; ++a) {
-      domain.size[a] = std::as_const(solver_).block().global_size()[a];
+      domain.size[a] = solver_.block().global_size()[a];
       domain.periodic[a] = solver_.faces()[2 * a].type == BoundaryType::periodic;
     }
     // The block's cells, widened in x to whole lines (which lines share cells is global).
     CellWindow window;
     for (int a = 0; a < 3; ++a) {
-      window.lo[a] = static_cast<int>(std::as_const(solver_).block().offset()[a]);
-      window.hi[a] = window.lo[a] + std::as_const(solver_).block().extent()[a];
+      window.lo[a] = static_cast<int>(solver_.block().offset()[a]);
+      window.hi[a] = window.lo[a] + solver_.block().extent()[a];
     }
     window.lo[0] = window.lo[0] / W * W;
     window.hi[0] = (window.hi[0] + W - 1) / W * W;
@@ -108,10 +109,10 @@ class ImmersedBoundary {
     cell_index_.clear();
     build_packs();
     if (cell_index_ != previous_index_) {  // both lists are in increasing cell order
-      std::uint8_t* flags = solver_.block().flags();
-      for (Index i : previous_index_) flags[i] = fluid;
-      for (Index i : cell_index_) flags[i] = excluded;
-      solver_.update_excluded();
+      solver_.update_excluded([&](std::uint8_t* flags) {
+        for (Index i : previous_index_) flags[i] = fluid;
+        for (Index i : cell_index_) flags[i] = excluded;
+      });
     }
     loads_.assign(particles_.size(), ParticleLoad{});
     for (std::size_t p = 0; p < particles_.size(); ++p) loads_[p].id = particles_[p].id;
@@ -184,7 +185,7 @@ class ImmersedBoundary {
   // A line that one run alone meets is filled from it directly (B of a whole cell computed once);
   // other lines collect each covered cell's shares.
   void build_packs() {
-    const Block<L, T>& block = std::as_const(solver_).block();
+    const Block<L, T>& block = solver_.block();
     const auto& runs = coverage_.runs();
     const auto& lo = block.offset();
     const auto& n = block.extent();
@@ -243,7 +244,7 @@ class ImmersedBoundary {
   // (all among the runs [first, last)); `shared`: some cell of the line has several shares.
   void add_line(long x0, int y, int z, long block_x, int block_nx, const std::size_t* meeting,
                 int count, bool shared, std::size_t first, std::size_t last) {
-    const Block<L, T>& block = std::as_const(solver_).block();
+    const Block<L, T>& block = solver_.block();
     const std::uint8_t* flags = block.flags();
     const auto& runs = coverage_.runs();
     const double* rim = coverage_.rim_fractions();
@@ -460,9 +461,8 @@ class ImmersedBoundary {
   // and the momentum transfers of the pack's shares to its load segments; then sum the
   // particle loads.
   template <class F, Weighting Wt>
-  void sweep() {
+  void sweep(Block<L, T>& block) {
     const Index n_packs = static_cast<Index>(packs_.size());
-    const Block<L, T>& block = std::as_const(solver_).block();
     parallel_region(n_packs >= min_packs_for_threads, [&] {
       // Per-thread copies: no store can alias them, so nothing is reloaded per pack.
       // From lane 0 of a pack to lane 0 of its pull source and of its destination, and to lane
@@ -476,9 +476,9 @@ class ImmersedBoundary {
         pull_line[q] = pull[q] + (block.shift_step() ? L::c[q][0] : 0);
       }
       const Relaxation<T> p = solver_.relaxation();
-      const cell::Rates<T> rates = cell::rates_of_tau<F>(p.tau, p);
-      const SweepView view{solver_.block().data(), packs_.data(), input_.data(),
-                           segment_loads_.data(), particles_.data()};
+      const cell::Rates<T> rates = cell::rates_of_tau<F>(p);
+      const SweepView view{block.data(), packs_.data(), input_.data(), segment_loads_.data(),
+                           particles_.data()};
       const Index n = n_packs;
 #pragma omp for schedule(static)
       for (Index k = 0; k < n; ++k) {
@@ -692,7 +692,7 @@ class ImmersedBoundary {
 
   SolverType& solver_;
   Weighting weighting_;
-  void (ImmersedBoundary::*sweep_)() = nullptr;
+  void (ImmersedBoundary::*sweep_)(Block<L, T>&) = nullptr;
   std::vector<Particle> particles_;
   Coverage<L::D> coverage_;
   // What each particle of the last mapping was mapped with, and the remap rule

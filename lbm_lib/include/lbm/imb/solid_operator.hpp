@@ -45,7 +45,7 @@ struct SolidMoments {
 //   out_q = f_q + (1 - B) Omega_q^fluid + B ([f_{-q} - f_{-q}^eq] - f_q + <f_q^eq(rho, u_s)>)
 // (Noble & Torczynski 1998, eq. 8), Omega^fluid the core's collision (relax in collision.hpp:
 // BGK or TRT, Guo forcing) with the cell's own relaxation time (Smagorinsky with LES; else
-// `fixed` = cell::rates_of_tau(p.tau), computed once per sweep). `Shared`: the cell may be shared
+// `fixed` = cell::rates_of_tau(p), computed once per sweep). `Shared`: the cell may be shared
 // by several particles (m's covariance is used). Returns B, rho, j and the equilibrium velocity
 // u in the arguments for the momentum transfer (solid_momentum_transfer). `solid` is the cell's
 // B, precomputed from eps and the run's tau, or with LES its eps (B from the Smagorinsky time).

@@ -81,9 +81,9 @@ class DistributedSolver {
   }
   // Loads the populations of a checkpoint written on any decomposition; returns its step.
   long restore(const std::string& path, io::UnitParameters units = {}) {
-    auto& block = solver_->block();
-    const auto stored =
-        io::read_checkpoint<T>(comm_, path, decomposition_, header(0, units), view<T>(block));
+    const auto stored = solver_->modify_populations([&](Block<L, T>& block) {
+      return io::read_checkpoint<T>(comm_, path, decomposition_, header(0, units), view<T>(block));
+    });
     first_step_ = stored.step - solver_->time_step();
     return stored.step;
   }
