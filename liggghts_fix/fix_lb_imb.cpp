@@ -54,6 +54,7 @@ enum VectorIndex {
   kVelocityX,  // superficial (box-averaged) fluid velocity: momentum / (rho V_box)
   kVelocityY,
   kVelocityZ,
+  kOutflowVolume,
   kFixedEntries
 };
 
@@ -829,6 +830,8 @@ double FixLbImb::compute_vector(int n) {
       const double cells = double(cells_[0]) * cells_[1] * cells_[2];
       return fluid_->momentum()[n - kVelocityX] / cells * units_->velocity_factor();
     }
+    case kOutflowVolume:  // mass out through the open faces / rho_f
+      return fluid_->boundary_outflow() * cell_volume();
     default:
       break;
   }

@@ -21,13 +21,14 @@ start=$(date +%s)
 "$bplbm" -in "$here/in.prepare" -var n_grains "$n_grains" -log prepare.log > prepare.txt
 sample=$(pwd)/sample.restart
 
-# peak NAME VARS...: runs in.hydrofrac in NAME/ and prints its peak borehole pressure; a
+# peak NAME VARS...: runs in.hydrofrac in NAME/ (injecting for RUN_T_INJECT if set, else T_INJECT)
+# and prints its peak borehole pressure; a
 # maximum in the last 10% of the injection time is no breakdown peak: it is printed negated
 peak() {
   local name=$1
   shift
   mkdir -p "$name"
-  (cd "$name" && "$bplbm" -in "$here/in.hydrofrac" -var sample "$sample" -var t_inject "$t_inject" \
+  (cd "$name" && "$bplbm" -in "$here/in.hydrofrac" -var sample "$sample" -var t_inject "${RUN_T_INJECT:-$t_inject}" \
      -var out_every 100000 "$@" -log log.txt > screen.txt)
   awk '!/^#/ { n++; if ($2 > p) { p = $2; k = n } }
        END { printf "%.6g\n", (k > 0.9 * n ? -p : p) }' "$name/breaks.txt"
@@ -46,7 +47,8 @@ slope=$(printf '%s\n' "${sigmas[@]}" | paste - <(printf '%s\n' "${pbs[@]}") |
        END { printf "%.4g", (n * sxy - sx * sy) / (n * sxx - sx * sx) }')
 monotonic=$(printf '%s\n' "${pbs[@]}" | awk '$1 < 0 || (NR > 1 && $1 <= prev) { bad = 1 } { prev = $1 }
                                               END { print bad ? "false" : "true" }')
-q_lo=$(peak rate_lo -var q 5.0e-4)
+# the low rate injects the same volume as the high one: four times as long
+q_lo=$(RUN_T_INJECT=$(awk -v t="$t_inject" 'BEGIN { print 4 * t }') peak rate_lo -var q 5.0e-4)
 q_hi=$(peak rate_hi -var q 2.0e-3)
 nu_lo=$(peak nu_lo -var nu 5.0e-4)
 nu_hi=$(peak nu_hi -var nu 2.0e-3)

@@ -64,6 +64,7 @@ class CoupledFluidOn final : public CoupledFluid {
   }
 
   double mass() const override { return fluid_.mass(); }
+  double boundary_outflow() const override { return fluid_.boundary_outflow(); }
   double max_speed() const override { return fluid_.max_velocity(); }
   std::array<double, 3> momentum() const override { return fluid_.momentum(); }
   double check_stability() const override {

@@ -34,7 +34,18 @@ const bplbm_test::Vars kQuick = {
     {"q", "1.0e-3"}, {"t_confine", "0.04"}, {"t_inject", "0.04"}, {"out_every", "100000"}};
 
 // Columns of breaks.txt.
-enum Column { kTime, kPressure, kInjected, kIntact, kTensile, kShear, kFluidMass, kDeviation };
+enum Column {
+  kTime,
+  kPressure,
+  kInjected,
+  kIntact,
+  kTensile,
+  kShear,
+  kFluidMass,
+  kDeviation,
+  kPeakPressure,
+  kOutflow
+};
 
 struct Orientation {
   int cracks = 0;
@@ -281,6 +292,29 @@ TEST_F(Hydrofrac, TwoRanksAgreeWithOne) {
   EXPECT_TRUE(bplbm::report_absolute("hydrofrac_mpi_consistent", "crack_angle_difference_deg",
                                      axis_difference(o2.angle_deg, o1.angle_deg), 0.0, 10.0, w,
                                      ranks));
+}
+
+// Drained outer boundary (the anisotropic case): the fluid mass changes by rho times the
+// injected volume less the volume that left through the box faces (fix lb/imb's outflow,
+// counted from the populations that cross the faces).
+TEST_F(Hydrofrac, FluidMassBalanceWithDrainedBoundary) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto& run = aniso_x(1);
+  ASSERT_EQ(run.status, 0) << tail(run.text);
+  const auto rows = read_table(run.dir + "/breaks.txt");
+  ASSERT_GT(rows.size(), 2u);
+  ASSERT_GT(rows.front().size(), std::size_t(kOutflow));
+  const double rho_f = 1000.0;  // in.hydrofrac's default
+  const double injected = rows.back()[kInjected] - rows.front()[kInjected];
+  const double drained = rows.back()[kOutflow] - rows.front()[kOutflow];
+  const double gained = rows.back()[kFluidMass] - rows.front()[kFluidMass];
+  ASSERT_GT(drained, 0.1 * injected);  // a drained run: a fair part leaves through the faces
+  EXPECT_TRUE(bplbm::report_relative("hydrofrac_mass_balance", "fluid_mass_gained_drained", gained,
+                                     rho_f * (injected - drained), 0.01, clock.seconds(),
+                                     bplbm::JsonLine()
+                                         .add("injected_mass", rho_f * injected)
+                                         .add("drained_mass", rho_f * drained)));
 }
 
 // Closed outer boundary: the fluid mass grows by rho times the injected volume.

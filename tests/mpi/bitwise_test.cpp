@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,13 @@ void expect_bitwise(const std::string& case_key, const std::string& name) {
   // Overlapped and plain steps: both must give the serial populations.
   auto parallel = bplbm::make_flow<L>(world, c, lbm::HaloOverlap::on);
   EXPECT_TRUE(parallel->solver().halo_overlapped());
+  const double mass0 = parallel->mass();
   parallel->run(c.steps);
   parallel->checkpoint(stem + ".ckpt");
   const double mass = parallel->mass(), speed = parallel->max_velocity();
+  // Mass balance: what the open faces let out is what the lattice lost (no sources here).
+  const double outflow = parallel->boundary_outflow();
+  EXPECT_NEAR(mass0 - mass, outflow, 1e-12 * mass0);
   auto plain = bplbm::make_flow<L>(world, c, lbm::HaloOverlap::off);
   EXPECT_FALSE(plain->solver().halo_overlapped());
   plain->run(c.steps);
@@ -40,6 +45,10 @@ void expect_bitwise(const std::string& case_key, const std::string& name) {
   EXPECT_GT(serial->max_velocity(), 1e-3);
   EXPECT_EQ(speed, serial->max_velocity());  // a maximum does not depend on the order
   EXPECT_NEAR(mass, serial->mass(), 1e-12 * serial->mass());
+  EXPECT_NEAR(outflow, serial->boundary_outflow(), 1e-12 * serial->mass());
+  if (name == "drained_2d") {
+    EXPECT_GT(std::fabs(outflow), 1e-3);  // the faces let mass through
+  }
   const double difference = bplbm::max_population_difference(stem + ".ckpt", stem + "_serial.ckpt");
   EXPECT_TRUE(bplbm::report_absolute(
       case_key, "max_abs_population_difference_" + name + "_" + L::name, difference, 0.0, 0.0,

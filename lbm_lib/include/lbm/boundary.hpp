@@ -101,6 +101,7 @@ class Boundaries {
     validate(faces, L::D);
     ghost_cells_.clear();
     links_.clear();
+    flux_links_.clear();
     const auto& n = block.extent();
     const auto& g = block.ghost();
     // Faces of this block that lie on a non-periodic global boundary.
@@ -158,7 +159,17 @@ class Boundaries {
                          spec.type,
                          T(spec.density),
                          {T(spec.velocity[0]), T(spec.velocity[1]), T(spec.velocity[2])},
-                         fill_faces(x, y, z) | fill_faces(r[0], r[1], r[2])};
+                         fill_faces(x, y, z) | fill_faces(r[0], r[1], r[2]),
+                         flux_links_.size(),
+                         0};
+          // The populations this ghost and the block's own fluid cells exchange.
+          for (int q = 1; q < L::Q; ++q) {
+            const int cx = x + L::c[q][0], cy = y + L::c[q][1], cz = z + L::c[q][2];
+            if (cx < 0 || cx >= n[0] || cy < 0 || cy >= n[1] || cz < 0 || cz >= n[2]) continue;
+            if (block.flag(cx, cy, cz) == solid) continue;
+            flux_links_.push_back({block.index(cx, cy, cz), q});
+            ++cell.flux_count;
+          }
           if (spec.type == BoundaryType::velocity && spec.profile) {
             const auto u =
                 spec.profile(double(x + block.offset()[0]), double(y + block.offset()[1]),
@@ -207,43 +218,55 @@ class Boundaries {
 
   // Writes the boundary populations into the source populations of `block` (post-collision
   // state; `force` is the body force density, zero without forcing).
-  void apply(Block<L, T>& block, const T* force) const {
+  void apply(Block<L, T>& block, const T* force) {
     apply_ready(block, force);
     apply_rest(block, force);
   }
   // An overlapped step in two parts (order_for_fill): the entries ready once the fill has
   // started, applied before any sweep of the step (the interior sweep writes into the slots of
   // border and ghost cells that they read), and the rest once the fill is finished.
-  void apply_ready(Block<L, T>& block, const T* force) const {
+  void apply_ready(Block<L, T>& block, const T* force) {
+    // What the block's cells send into the extrapolated ghosts leaves it (no cell pulls it back).
+    const T* f[L::Q];
+    for (int q = 0; q < L::Q; ++q) f[q] = block.src(q);
+    for (const FluxLink& l : flux_links_) outflow_ += double(f[L::opp[l.q]][l.cell]);
     apply(block, force, 0, ready_ghost_cells_, 0, ready_links_);
   }
-  void apply_rest(Block<L, T>& block, const T* force) const {
+  void apply_rest(Block<L, T>& block, const T* force) {
     apply(block, force, ready_ghost_cells_, ghost_cells_.size(), ready_links_, links_.size());
   }
 
+  // Mass (lattice units) that has left the block through its velocity, pressure and outflow
+  // faces (out minus in, summed over every apply since the object was made): with sources
+  // and a closed rest, the block's mass changes by what the sources add minus this.
+  double outflow() const { return outflow_; }
+
  private:
   void apply(Block<L, T>& block, const T* force, std::size_t cells_begin, std::size_t cells_end,
-             std::size_t links_begin, std::size_t links_end) const {
+             std::size_t links_begin, std::size_t links_end) {
     T* f[L::Q];
     for (int q = 0; q < L::Q; ++q) f[q] = block.src(q);
     for (std::size_t k = cells_begin; k < cells_end; ++k) {
       const GhostCell& c = ghost_cells_[k];
       if (c.type == BoundaryType::outflow) {
         for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = f[q][c.reference];
-        continue;
+      } else {
+        // Non-equilibrium extrapolation (Guo, Zheng & Shi 2002, eq. 9):
+        // f_q(ghost) = f_q^eq(rho_b, u_b) + [f_q(ref) - f_q^eq(rho_ref, u_ref)].
+        T fr[L::Q], rho, j[3], u[3], eq_ref[L::Q], eq_b[L::Q];
+        for (int q = 0; q < L::Q; ++q) fr[q] = f[q][c.reference];
+        cell::moments<L>(fr, rho, j);
+        cell::velocity<true>(rho, j, force, T(-1), u);
+        cell::equilibrium<L>(rho, u, eq_ref);
+        if (c.type == BoundaryType::velocity)
+          cell::equilibrium<L>(rho, c.u, eq_b);
+        else
+          cell::equilibrium<L>(c.rho, u, eq_b);
+        for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = eq_b[q] + fr[q] - eq_ref[q];
       }
-      // Non-equilibrium extrapolation (Guo, Zheng & Shi 2002, eq. 9):
-      // f_q(ghost) = f_q^eq(rho_b, u_b) + [f_q(ref) - f_q^eq(rho_ref, u_ref)].
-      T fr[L::Q], rho, j[3], u[3], eq_ref[L::Q], eq_b[L::Q];
-      for (int q = 0; q < L::Q; ++q) fr[q] = f[q][c.reference];
-      cell::moments<L>(fr, rho, j);
-      cell::velocity<true>(rho, j, force, T(-1), u);
-      cell::equilibrium<L>(rho, u, eq_ref);
-      if (c.type == BoundaryType::velocity)
-        cell::equilibrium<L>(rho, c.u, eq_b);
-      else
-        cell::equilibrium<L>(c.rho, u, eq_b);
-      for (int q = 0; q < L::Q; ++q) f[q][c.ghost] = eq_b[q] + fr[q] - eq_ref[q];
+      // What the block's cells will pull from this ghost enters it.
+      for (std::size_t l = c.flux_begin; l < c.flux_begin + c.flux_count; ++l)
+        outflow_ -= double(f[flux_links_[l].q][c.ghost]);
     }
     for (std::size_t k = links_begin; k < links_end; ++k) {
       const Link& l = links_[k];
@@ -257,6 +280,13 @@ class Boundaries {
     T rho;
     T u[3];
     unsigned fill_faces;  // the faces whose ghost fill writes the ghost or the reference
+    std::size_t flux_begin, flux_count;  // its flux_links_
+  };
+  // Fluid cell `cell` of the block pulls population q from a ghost cell (c_q points from the
+  // ghost to the cell) and sends it opp(q).
+  struct FluxLink {
+    Index cell;
+    int q;
   };
   // The population q that fluid cell `fluid` pulls from `ghost` (a wall ghost or solid cell).
   struct Link {
@@ -267,7 +297,9 @@ class Boundaries {
   };
   std::vector<GhostCell> ghost_cells_;
   std::vector<Link> links_;
+  std::vector<FluxLink> flux_links_;
   std::size_t ready_ghost_cells_ = 0, ready_links_ = 0;
+  double outflow_ = 0.0;
 };
 
 }  // namespace lbm

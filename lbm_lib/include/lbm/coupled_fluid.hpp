@@ -80,6 +80,9 @@ class CoupledFluid {
 
   // Collective reductions over non-solid cells.
   virtual double mass() const = 0;
+  // Mass that has left through the velocity, pressure and outflow faces (collective): the mass
+  // changes by the sources' added mass minus this.
+  virtual double boundary_outflow() const = 0;
   virtual double max_speed() const = 0;
   virtual std::array<double, 3> momentum() const = 0;
   // The guard (collective): throws std::runtime_error on every rank, with the message of the

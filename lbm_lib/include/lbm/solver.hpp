@@ -304,6 +304,9 @@ class Solver {
     refresh();
     return x_seam_;
   }
+  // Mass (lattice units) that left this block through its velocity, pressure and outflow
+  // faces so far (Boundaries::outflow).
+  double boundary_outflow() const { return boundaries_.outflow(); }
   const Boundaries<L, T>& boundaries() {
     if (dirty_) prepare();
     return boundaries_;

@@ -50,6 +50,7 @@ class DistributedSolver {
 
   // --- reductions over all ranks (collective) ------------------------------------------------
   double mass() const { return comm_.sum(solver_->mass()); }
+  double boundary_outflow() const { return comm_.sum(solver_->boundary_outflow()); }
   std::array<double, 3> momentum() const {
     const auto p = solver_->momentum();
     std::vector<double> sums(p.begin(), p.end());
