@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
 
 #include "atom.h"
-#include "bpm_cracks.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -47,7 +45,7 @@ void PairBpmContact::allocate() {
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) setflag[i][j] = 0;
-  coeff_.assign(n + 1, std::vector<BondCoeff>(n + 1));
+  coeff_.assign(n + 1, std::vector<bpm::BondCoeff>(n + 1));
 }
 
 // pair_style bpm/contact contact linear|hertz kn KN kt KT friction MU [damping local ALPHA]
@@ -94,7 +92,7 @@ void PairBpmContact::coeff(int narg, char** arg) {
   force->bounds(arg[1], atom->ntypes, jlo, jhi);
 
   bplbm::StyleArgs args(lmp, "pair_coeff (bpm/contact)", narg, arg, 2);
-  BondCoeff c;
+  bpm::BondCoeff c;
   bool have_kn = false, have_kt = false, have_fn = false, have_fs = false;
   while (!args.done()) {
     const char* key = args.word("keyword");
@@ -161,7 +159,7 @@ void PairBpmContact::init_style() {
                "Pair bpm/contact needs exactly one fix bpm/bond (the contact and bond store)");
   store_ = static_cast<FixBpmBond*>(modify->find_fix_style_strict("bpm/bond", 0));
   store_->set_local_damping(local_damping_);
-  slots_layout_ = 0;  // the store may be a new one
+  history_index_.layout = 0;  // the store may be a new one
 
   const int r = neighbor->request(this);
   neighbor->requests[r]->half = 0;
@@ -242,209 +240,78 @@ double PairBpmContact::init_one(int i, int j) {
   return 2.0 * max_radius_;
 }
 
-bpm::PairHistory PairBpmContact::make_bond(const BondCoeff& c, int tag_a, int tag_b,
-                                           double overlap) const {
-  double strength_n = 1.0, strength_s = 1.0;
-  if (c.weibull_shape > 0.0) {
-    const std::uint64_t key =
-        (static_cast<std::uint64_t>(tag_a) << 32) | static_cast<std::uint32_t>(tag_b);
-    const std::uint64_t seed = static_cast<std::uint64_t>(c.seed);
-    strength_n = bpm::weibull_factor(c.weibull_shape, bpm::hash_uniform(2 * seed, key));
-    strength_s = bpm::weibull_factor(c.weibull_shape, bpm::hash_uniform(2 * seed + 1, key));
-  }
-  return bpm::new_bond(overlap, strength_n, strength_s);
+bpm::AtomArrays PairBpmContact::atom_arrays() const {
+  bpm::AtomArrays atoms;
+  atoms.x = atom->x;
+  atoms.v = atom->v;
+  atoms.omega = atom->omega;
+  atoms.f = atom->f;
+  atoms.torque = atom->torque;
+  atoms.radius = atom->radius;
+  atoms.tag = atom->tag;
+  atoms.type = atom->type;
+  atoms.mask = atom->mask;
+  atoms.nlocal = atom->nlocal;
+  return atoms;
 }
 
-// Every pair is evaluated in the orientation of its lower-ID atom a, so the ranks that own a
-// and b (newton off: both see the pair) compute bit-identical forces and histories, and each
-// stores them with its own atom. A break is counted by the rank that owns a.
-//
-// Where this rank owns both atoms, the record of the atom with the lower local index p is the
-// pair's history and that of the other atom q a copy (bpm::BondStore::Record); p is the list's
-// centre atom i (the half list holds an owned pair once, with j > i), so the histories are read
-// atom after atom in memory order. The copy is brought up to date, and the records of pairs that
-// left the neighbor list are dropped, in a sweep: the first evaluation after a neighbor list
-// build, when the records of both atoms are found and stamped. Between builds only p's record is
-// read and written, and a pair whose history ends is dropped from both atoms at once.
-//
-// Finding a record means scanning the atom's partner list; where an evaluation neither moved
-// records nor followed a list build, the next one takes the records' indices from slots_ instead
-// (the same records: the results do not depend on it).
+bpm::PassSettings PairBpmContact::pass_settings() {
+  bpm::PassSettings s;
+  // The set-up evaluation of a run sees the positions of the last step again (or the initial
+  // ones): no tangential displacement has happened since the previous evaluation.
+  s.dt = update->setupflag ? 0.0 : update->dt;
+  s.sweep = update->setupflag || neighbor->ago == 0;
+  s.stamp = store_->next_stamp();
+  s.bonding = store_->bonding_due();
+  s.bond_group = store_->groupbit;
+  s.tolerance = store_->bond_tolerance();
+  return s;
+}
+
+std::size_t PairBpmContact::list_entries() const {
+  std::size_t entries = 0;
+  for (int ii = 0; ii < list->inum; ++ii) entries += list->numneigh[list->ilist[ii]];
+  return entries;
+}
+
+// The neighbor loop around bpm::ContactPass (bpm_contact.h: the pair's history, the force law
+// and the history's bookkeeping). A break is logged by the rank that owns the lower-ID atom a.
 void PairBpmContact::compute(int eflag, int vflag) {
   if (eflag || vflag)
     ev_setup(eflag, vflag);
   else
     evflag = vflag_fdotr = 0;
 
-  double** x = atom->x;
-  double** v = atom->v;
-  double** f = atom->f;
-  double** omega = atom->omega;
-  double** torque = atom->torque;
-  const double* radius = atom->radius;
-  const int* tag = atom->tag;
-  const int* type = atom->type;
-  const int* mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  // The set-up evaluation of a run sees the positions of the last step again (or the initial
-  // ones): no tangential displacement has happened since the previous evaluation.
-  const double dt = update->setupflag ? 0.0 : update->dt;
-
-  const bool bonding = store_->bonding_due();
-  const int bond_group = store_->groupbit;
-  const double tolerance = store_->bond_tolerance();
-  const bool sweep = update->setupflag || neighbor->ago == 0;
-  const long stamp = store_->next_stamp();
-  bpm::BondStore& bonds = store_->bonds();
-  long stamped = 0;
-
+  const bpm::AtomArrays atoms = atom_arrays();
+  const bpm::PassSettings settings = pass_settings();
+  bpm::ContactPass pass(atoms, contact_, coeff_, store_->bonds(), history_index_, settings);
+  if (!pass.indexed()) pass.index_entries(list_entries());
   const int inum = list->inum;
   const int* ilist = list->ilist;
   const int* numneigh = list->numneigh;
   int** firstneigh = list->firstneigh;
-
-  const unsigned long layout = bonds.layout();
-  bool cached = !sweep && slots_layout_ == layout;
-  if (!cached) {
-    std::size_t entries = 0;
-    for (int ii = 0; ii < inum; ++ii) entries += numneigh[ilist[ii]];
-    slots_.resize(entries);
-  }
+  const int* tag = atoms.tag;
+  const int nlocal = atoms.nlocal;
+  bpm::PairContact c;
   std::size_t slot = 0;  // list entry
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const int* jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; ++jj, ++slot) {
-      const int j = jlist[jj] & NEIGHMASK;
-      // The branches of this loop are chosen by data (which atom has the lower ID, which is a
-      // ghost) and would be mispredicted often: they are computed without branching.
-      const int swap = -static_cast<int>(tag[j] < tag[i]);  // all bits set: a = j
-      const int a = i ^ ((i ^ j) & swap);
-      const int b = i ^ j ^ a;
-      const bool own_a = a < nlocal, own_b = b < nlocal;
-      // Each atom's values read once (the force writes below could alias them for the compiler).
-      const double *xa = x[a], *xb = x[b];
-      const double ra = radius[a], rb = radius[b];
-
-      const double del[3] = {xa[0] - xb[0], xa[1] - xb[1], xa[2] - xb[2]};
-      const double r = std::sqrt(bpm::dot3(del, del));
-      const double radsum = ra + rb;
-      const double overlap = radsum - r;
-
-      // The history is p's record (p, the lower index, is owned: ghosts come after the owned
-      // atoms). q's is a copy if q is owned, needed in a sweep (and where p has no record, as
-      // then q has none either). slots_ holds the history's index.
-      const int p = std::min(i, j), q = i ^ j ^ p;
-      const bool own_q = q < nlocal;
-      bpm::BondStore::Record* rec_p;
-      if (cached) {
-        const int index = slots_[slot];
-        rec_p = index < 0 ? nullptr : bonds.at(index);
-      } else {
-        rec_p = bonds.find(p, tag[q]);
+      const bpm::PairOutcome outcome = pass.evaluate(i, jlist[jj] & NEIGHMASK, slot, c);
+      if (outcome == bpm::PairOutcome::apart) continue;
+      if (outcome == bpm::PairOutcome::coincident) coincident_atoms(tag[c.a], tag[c.b], c.r);
+      if (c.law.broke != bpm::PairState::contact && c.a < nlocal) {
+        const bpm::BreakSite site = c.break_site();
+        store_->record_break(tag[c.a], tag[c.b], c.law.broke, site.point, site.normal, site.width);
       }
-      const bool look_q = own_q & (sweep | !rec_p);
-      bpm::BondStore::Record* rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
-      bpm::BondStore::Record* known = rec_p ? rec_p : rec_q;
-      const bool bond_now = bonding && (mask[a] & mask[b] & bond_group) &&
-                            overlap > -tolerance * 0.5 * radsum &&
-                            !(known && known->history.state == bpm::PairState::bonded);
-      if (!known && overlap <= 0.0 && !bond_now) {
-        if (!cached) slots_[slot] = -1;
-        continue;
-      }
-
-      if (r <= 1e-9 * radsum) coincident_atoms(tag[a], tag[b], r);
-      const double rinv = 1.0 / r;
-      const double n[3] = {del[0] * rinv, del[1] * rinv, del[2] * rinv};
-      // Relative velocity of a's contact point with respect to b's.
-      const double *va = v[a], *vb = v[b], *wa = omega[a], *wb = omega[b];
-      const double vrel[3] = {va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]};
-      const double vn = bpm::dot3(vrel, n);
-      const double wr[3] = {ra * wa[0] + rb * wb[0], ra * wa[1] + rb * wb[1],
-                            ra * wa[2] + rb * wb[2]};
-      double dshear[3] = {(vrel[0] - vn * n[0] - (wr[1] * n[2] - wr[2] * n[1])) * dt,
-                          (vrel[1] - vn * n[1] - (wr[2] * n[0] - wr[0] * n[2])) * dt,
-                          (vrel[2] - vn * n[2] - (wr[0] * n[1] - wr[1] * n[0])) * dt};
-
-      const BondCoeff& coeff = coeff_[type[a]][type[b]];
-      // Evaluate in place in the record found (or in a fresh history), then copy it to the
-      // pair's other record if this rank owns both atoms.
-      bpm::PairHistory fresh;
-      bpm::PairHistory* h = &fresh;
-      if (bond_now) {
-        fresh = make_bond(coeff, tag[a], tag[b], overlap);
-        dshear[0] = dshear[1] = dshear[2] = 0.0;  // a bond made now carries no load
-      } else if (known) {
-        h = &known->history;
-      }
-      const bpm::PairForce pf = bpm::evaluate(contact_, coeff.bond, *h, n, overlap, dshear);
-
-      if (pf.broke != bpm::PairState::contact && own_a) {
-        const double lever = rb - 0.5 * overlap;
-        const double point[3] = {xb[0] + lever * n[0], xb[1] + lever * n[1], xb[2] + lever * n[2]};
-        store_->record_break(tag[a], tag[b], pf.broke, point, n, bpm::bond_contact_width(ra, rb));
-      }
-
-      // Keep the history while the pair is bonded or touching. Otherwise (contact ended, or bond
-      // just broken in tension) it ends: in a sweep it is left unstamped and remove_unseen()
-      // drops it, otherwise it is dropped now.
-      const bool keep = h->state == bpm::PairState::bonded || overlap > 0.0;
-      if (!keep && !sweep) {
-        bonds.drop(p, tag[q]);
-        if (own_q) bonds.drop(q, tag[p]);
-        rec_p = rec_q = nullptr;
-      }
-      const bool add = keep & ((rec_p == nullptr) | (look_q & (rec_q == nullptr)));
-      if (add) {
-        if (h != &fresh) {  // add() may move the records
-          fresh = *h;
-          h = &fresh;
-        }
-        if (!rec_p) bonds.add(p, tag[q]);
-        if (look_q && !rec_q) bonds.add(q, tag[p]);
-        rec_p = bonds.find(p, tag[q]);
-        rec_q = look_q ? bonds.find(q, tag[p]) : nullptr;
-      }
-      if (bonds.layout() != layout) cached = false;  // records moved: find them from now on
-      if (!cached || add) slots_[slot] = rec_p ? bonds.index_of(rec_p) : -1;
-      // Between builds the history was updated in place, unless it is new.
-      if (sweep || h == &fresh)
-        for (bpm::BondStore::Record* rec : {rec_p, rec_q})
-          if (rec) {
-            if (&rec->history != h) rec->history = *h;
-            if (keep && sweep) {
-              rec->stamp = stamp;
-              ++stamped;
-            }
-          }
-
-      const double force[3] = {pf.fn * n[0] + pf.ft[0], pf.fn * n[1] + pf.ft[1],
-                               pf.fn * n[2] + pf.ft[2]};
-      // Torque of the tangential force about each centre: -r n x F_t, for a and for b.
-      const double nxft[3] = {n[1] * pf.ft[2] - n[2] * pf.ft[1], n[2] * pf.ft[0] - n[0] * pf.ft[2],
-                              n[0] * pf.ft[1] - n[1] * pf.ft[0]};
-      // A ghost's share goes to a scratch vector (ghost forces are not used with newton off).
-      double scratch[2][3];
-      double* fa = own_a ? f[a] : scratch[0];
-      double* ta = own_a ? torque[a] : scratch[1];
-      double* fb = own_b ? f[b] : scratch[0];
-      double* tb = own_b ? torque[b] : scratch[1];
-      for (int k = 0; k < 3; ++k) {
-        fa[k] += force[k];
-        ta[k] -= ra * nxft[k];
-      }
-      for (int k = 0; k < 3; ++k) {
-        fb[k] -= force[k];
-        tb[k] -= rb * nxft[k];
-      }
+      bpm::apply_pair_force(atoms, c);
       if (evflag)
-        ev_tally_xyz(a, b, nlocal, 0, pf.energy, 0.0, force[0], force[1], force[2], del[0], del[1],
-                     del[2]);
+        ev_tally_xyz(c.a, c.b, nlocal, 0, c.law.energy, 0.0, c.force[0], c.force[1], c.force[2],
+                     c.del[0], c.del[1], c.del[2]);
     }
   }
-  if (sweep) store_->remove_unseen(stamp, stamped);
-  // The indices found are valid if no record moved since the first was taken.
-  slots_layout_ = bonds.layout() == layout ? layout : 0;
-  if (bonding) store_->bonds_made();
+  if (settings.sweep) store_->remove_unseen(settings.stamp, pass.stamped());
+  pass.finish();
+  if (settings.bonding) store_->bonds_made();
 }

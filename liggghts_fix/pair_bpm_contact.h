@@ -1,7 +1,7 @@
 // pair_style bpm/contact: contact-bond model of bonded rock (Potyondy & Cundall 2004) with
 // breakage in tension and shear; unbonded and broken pairs interact by linear or Hertz contact
-// with Coulomb friction. The force law is in bpm_force_law.h; the per-pair history lives in
-// fix bpm/bond. Documentation: doc/pair_bpm_contact.txt.
+// with Coulomb friction. The per-pair evaluation is in bpm_contact.h (force law: bpm_force_law.h);
+// the per-pair history lives in fix bpm/bond. Documentation: doc/pair_bpm_contact.txt.
 #ifdef PAIR_CLASS
 // In-tree LIGGGHTS source builds register the style from this line (patches/README.md).
 // clang-format off
@@ -14,7 +14,7 @@ PairStyle(bpm/contact,PairBpmContact)
 
 #include <vector>
 
-#include "bpm_force_law.h"
+#include "bpm_contact.h"
 #include "pair.h"
 
 namespace LAMMPS_NS {
@@ -30,26 +30,19 @@ class PairBpmContact : public Pair {
   double init_one(int, int) override;
 
  private:
-  struct BondCoeff {
-    bplbm::bpm::BondParams bond;
-    double weibull_shape = 0.0;  // 0: every bond has the nominal strengths
-    int seed = 0;
-  };
-
   void allocate();
   [[noreturn]] void coincident_atoms(int tag_a, int tag_b, double r);
   void check_timestep();
-  bplbm::bpm::PairHistory make_bond(const BondCoeff& c, int tag_a, int tag_b, double overlap) const;
+  bplbm::bpm::AtomArrays atom_arrays() const;
+  bplbm::bpm::PassSettings pass_settings();
+  std::size_t list_entries() const;
 
   bplbm::bpm::ContactParams contact_;
-  std::vector<std::vector<BondCoeff> > coeff_;  // [itype][jtype], 1-based
+  std::vector<std::vector<bplbm::bpm::BondCoeff> > coeff_;  // [itype][jtype], 1-based
   class FixBpmBond* store_ = nullptr;
   double max_radius_ = 0.0;
   double local_damping_ = 0.0;  // alpha of Cundall's local damping, applied by fix bpm/bond
-  // Per neighbor-list entry, in list order, the store index of the pair's history (-1: none),
-  // valid while the list and the store's layout are those of slots_layout_ (0: invalid).
-  std::vector<int> slots_;
-  unsigned long slots_layout_ = 0;
+  bplbm::bpm::HistoryIndex history_index_;  // the pairs' store indices, reused between builds
 };
 
 }  // namespace LAMMPS_NS

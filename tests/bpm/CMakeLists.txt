@@ -1,11 +1,15 @@
 # Tests of pair_style bpm/contact, fix bpm/bond and compute bpm/bond (issue 7).
-# Unit tests call the force law (liggghts_fix/bpm_force_law.h) directly; the others run the
+# Unit tests call the force law (liggghts_fix/bpm_force_law.h) and the pair evaluation
+# (bpm_contact.h) directly; the others run the
 # bplbm executable on the scripts in inputs/ and check what it writes.
 bplbm_add_gtest(bpm_force_law_test SOURCES force_law_test.cpp LABELS unit TIMEOUT 60)
 target_include_directories(bpm_force_law_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
 bplbm_add_gtest(bpm_bond_store_unit_test LABELS unit TIMEOUT 60
                 SOURCES bond_store_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_bond_store.cpp)
 target_include_directories(bpm_bond_store_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+bplbm_add_gtest(bpm_contact_unit_test LABELS unit TIMEOUT 60
+                SOURCES contact_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_bond_store.cpp)
+target_include_directories(bpm_contact_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
 bplbm_add_gtest(bpm_cracks_unit_test LABELS unit TIMEOUT 60
                 SOURCES cracks_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_cracks.cpp)
 target_include_directories(bpm_cracks_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
