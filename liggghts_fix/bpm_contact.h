@@ -43,8 +43,10 @@ struct BondCoeff {
 };
 
 // A bond made now between atoms of IDs tag_a < tag_b, with Weibull-distributed strength factors
-// where the coefficients ask for them (a function of the seed and the two IDs only).
-inline PairHistory make_bond(const BondCoeff& c, int tag_a, int tag_b, double overlap) {
+// where the coefficients ask for them (a function of the seed and the two IDs only). Out of line:
+// bonds are made in one evaluation, and the pair loop stays compact.
+[[gnu::noinline]] inline PairHistory make_bond(const BondCoeff& c, int tag_a, int tag_b,
+                                               double overlap) {
   double strength_n = 1.0, strength_s = 1.0;
   if (c.weibull_shape > 0.0) {
     const std::uint64_t key =
@@ -177,7 +179,9 @@ class ContactPass {
 
   // Evaluates neighbor-list entry `slot`, the pair of local atoms (i, j); on `interacting` c
   // holds the pair and its force (not yet applied), on `coincident` the atoms and their distance.
-  PairOutcome evaluate(int i, int j, std::size_t slot, PairContact& c);
+  // Forced inline: it is the body of the pair style's neighbor loop, once per pair.
+  [[gnu::always_inline]] inline PairOutcome evaluate(int i, int j, std::size_t slot,
+                                                     PairContact& c);
 
   // Records stamped so far (for BondStore::remove_unseen after a sweep).
   long stamped() const { return stamped_; }
@@ -196,7 +200,7 @@ class ContactPass {
   long stamped_ = 0;
 };
 
-inline PairOutcome ContactPass::evaluate(int i, int j, std::size_t slot, PairContact& c) {
+PairOutcome ContactPass::evaluate(int i, int j, std::size_t slot, PairContact& c) {
   const int* tag = atoms_.tag;
   const int nlocal = atoms_.nlocal;
   const bool sweep = settings_.sweep;
