@@ -158,8 +158,8 @@ inline void apply_pair_force(const AtomArrays& atoms, const PairContact& c) {
 
 class ContactPass {
  public:
-  // coeff: [type a][type b]. entries: the number of neighbor-list entries; the index is valid
-  // for this pass if the settings are not a sweep and neither the list nor the store changed.
+  // One pass over a neighbor list, with coeff[type a][type b]. The index is read if this is not
+  // a sweep and no record moved since the index was written (the list is the same: no build).
   ContactPass(const AtomArrays& atoms, const ContactParams& contact,
               const std::vector<std::vector<BondCoeff> >& coeff, BondStore& bonds,
               HistoryIndex& index, const PassSettings& settings)
@@ -170,11 +170,11 @@ class ContactPass {
         index_(index),
         settings_(settings),
         layout_(bonds.layout()),
-        cached_(!settings.sweep && index.layout == layout_) {}
+        indexed_(!settings.sweep && index.layout == layout_) {}
 
-  // Whether the pass reads the records' indices from the index; if not, size it with
-  // index_entries() before the first evaluate().
-  bool indexed() const { return cached_; }
+  // Whether the pass reads the records' indices from the index; if not, give it the number of
+  // neighbor-list entries with index_entries() before the first evaluate().
+  bool indexed() const { return indexed_; }
   void index_entries(std::size_t entries) { index_.slots.resize(entries); }
 
   // Evaluates neighbor-list entry `slot`, the pair of local atoms (i, j); on `interacting` c
@@ -196,7 +196,7 @@ class ContactPass {
   HistoryIndex& index_;
   const PassSettings settings_;
   const unsigned long layout_;
-  bool cached_;
+  bool indexed_;
   long stamped_ = 0;
 };
 
@@ -225,7 +225,7 @@ PairOutcome ContactPass::evaluate(int i, int j, std::size_t slot, PairContact& c
   const bool own_q = q < nlocal;
   std::vector<int>& slots = index_.slots;
   BondStore::Record* rec_p;
-  if (cached_) {
+  if (indexed_) {
     const int index = slots[slot];
     rec_p = index < 0 ? nullptr : bonds_.at(index);
   } else {
@@ -239,7 +239,7 @@ PairOutcome ContactPass::evaluate(int i, int j, std::size_t slot, PairContact& c
                         overlap > -settings_.tolerance * 0.5 * radsum &&
                         !(known && known->history.state == PairState::bonded);
   if (!known && overlap <= 0.0 && !bond_now) {
-    if (!cached_) slots[slot] = -1;
+    if (!indexed_) slots[slot] = -1;
     return PairOutcome::apart;
   }
 
@@ -293,8 +293,8 @@ PairOutcome ContactPass::evaluate(int i, int j, std::size_t slot, PairContact& c
     rec_p = bonds_.find(p, tag[q]);
     rec_q = look_q ? bonds_.find(q, tag[p]) : nullptr;
   }
-  if (bonds_.layout() != layout_) cached_ = false;  // records moved: find them from now on
-  if (!cached_ || add) slots[slot] = rec_p ? bonds_.index_of(rec_p) : -1;
+  if (bonds_.layout() != layout_) indexed_ = false;  // records moved: find them from now on
+  if (!indexed_ || add) slots[slot] = rec_p ? bonds_.index_of(rec_p) : -1;
   // Between builds the history was updated in place, unless it is new.
   if (sweep || h == &fresh)
     for (BondStore::Record* rec : {rec_p, rec_q})
