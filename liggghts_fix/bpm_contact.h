@@ -1,6 +1,6 @@
 // One evaluation of pair_style bpm/contact over a neighbor list, free of LIGGGHTS so that unit
 // tests exercise exactly the code the pair style runs: per neighbor-list entry, the pair's
-// history from the BondStore, the force law of bpm_force_law.h (bonded beam with its breakage
+// history from the BondStore, the force law of bpm_force_law.h (contact bond with its breakage
 // test, or frictional contact), and the bookkeeping that keeps, adds or ends the history.
 // PairBpmContact::compute() is the neighbor loop around ContactPass::evaluate(); it applies the
 // forces (apply_pair_force) and tallies the virial and the breaks.
