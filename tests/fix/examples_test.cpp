@@ -24,9 +24,9 @@ TEST(Examples, HydraulicFractureBreaksBondsNearTheBorehole) {
   ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
   const auto rows = bplbm_test::read_table(run.dir + "/breaks.txt");
   ASSERT_FALSE(rows.empty());
-  // t p_borehole V_injected intact tensile shear fluid_mass density_deviation
+  // t p_borehole V_injected intact tensile shear fluid_mass density_deviation p_peak V_outflow
   const auto& last = rows.back();
-  ASSERT_EQ(last.size(), 8u);
+  ASSERT_EQ(last.size(), 10u);
   EXPECT_NEAR(last[1], 1200.0, 10.0);  // the borehole pressure after the ramp
   EXPECT_GT(last[2], 0.0);             // fluid was injected
   EXPECT_GT(last[4], 0.0);             // bonds broke in tension
