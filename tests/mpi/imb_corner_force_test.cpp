@@ -60,7 +60,8 @@ Run run(const Communicator& comm, const std::array<int, 3>& size,
 
 template <class L>
 void expect_serial_loads(const std::array<int, 3>& size,
-                         const std::vector<lbm::imb::Particle>& particles) {
+                         const std::vector<lbm::imb::Particle>& particles,
+                         const std::string& label = "particle") {
   const bplbm::Stopwatch clock;
   const Communicator world;
   const long steps = 60;
@@ -80,7 +81,7 @@ void expect_serial_loads(const std::array<int, 3>& size,
       const double scale = std::fabs(g[0]);
       EXPECT_TRUE(bplbm::report_absolute(
           "mpi_imb_corner_force",
-          std::string("force_") + "xyz"[d] + "_" + L::name + "_particle" + std::to_string(p),
+          std::string("force_") + "xyz"[d] + "_" + L::name + "_" + label + std::to_string(p),
           f[d] / scale, g[d] / scale, 1e-12, clock.seconds(),
           bplbm::JsonLine()
               .add("source", "serial run of the same case (1 rank)")
@@ -114,7 +115,7 @@ TEST(MpiImbCornerForce, DiscRowAcrossUnalignedCuts) {
   std::vector<lbm::imb::Particle> row;
   for (int n = 0; n < 8; ++n)
     row.push_back(particle(20 + n, {3.6 + 5.9 * n, 20.3 + 0.4 * (n % 2), 0}, 2.4, 0.001 * (n - 3)));
-  expect_serial_loads<lbm::D2Q9>({52, 40, 1}, row);
+  expect_serial_loads<lbm::D2Q9>({52, 40, 1}, row, "row_particle");
 }
 
 TEST(MpiImbCornerForce, Spheres3D) {
