@@ -83,8 +83,13 @@ inline void rotate_into_tangent_plane(double shear[3], const double n[3]) {
     const double x = sn2 / before;
     scale = 1.0 + x * (0.5 + 0.375 * x);
   } else {
+    // A history (nearly) along the new normal has no tangential part left: what remains is
+    // round-off, which the rescaling would blow up to the old length in a random direction.
     const double after = dot3(shear, shear);
-    if (after <= 0.0) return;
+    if (after <= 1.0e-20 * before) {
+      for (int k = 0; k < 3; ++k) shear[k] = 0.0;
+      return;
+    }
     scale = std::sqrt(before / after);
   }
   for (int k = 0; k < 3; ++k) shear[k] *= scale;
