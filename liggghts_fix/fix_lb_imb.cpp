@@ -476,6 +476,9 @@ void FixLbImb::print_time_split(double run_seconds) {
   double mean[9];
   MPI_Allreduce(parts, mean, 9, MPI_DOUBLE, MPI_SUM, world);
   for (double& m : mean) m /= comm->nprocs;
+  double counts[2] = {double(times_.refreshed), double(times_.grains_mapped)};
+  MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double steps = std::max(1.0, double(lb_steps_ - run_first_lb_step_) * comm->nprocs);
   if (comm->me != 0) return;
   static const char* const names[8] = {
       "bulk LB sweep",       "IMB sweep", "mapping grains", "exchange with DEM",
@@ -495,6 +498,10 @@ void FixLbImb::print_time_split(double run_seconds) {
     std::fprintf(out, "  %-26s %10.4g %7.2f %7.2f\n", "fix lb/imb total", fix_total, 100.0,
                  percent(fix_total, run));
     std::fprintf(out, "  %-26s %10.4g %7s %7.2f\n", "run (wall)", run, "", 100.0);
+    std::fprintf(out,
+                 "  mapping: %.1f grains mapped anew per LB step (rank mean); %.1f%% of the LB "
+                 "steps kept every pack (remap_tolerance %g cells)\n",
+                 counts[1] / steps, 100.0 * counts[0] / steps, s_.remap_tolerance);
   }
 }
 
@@ -648,6 +655,8 @@ void FixLbImb::map_grains() {
   }
   try {
     fluid_->set_particles(std::move(grains));
+    times_.refreshed += fluid_->refreshed_only() ? 1 : 0;
+    times_.grains_mapped += fluid_->mapped_particles();
   } catch (const std::exception& e) {
     char msg[1024];
     std::snprintf(msg, sizeof msg, "Fix lb/imb: %s", e.what());

@@ -136,6 +136,8 @@ class FixLbImb : public Fix {
   long checked_step_ = -1;  // LB step of the last guard check
   struct Times {            // wall seconds of this run by part (the fluid times its step itself)
     double mapping = 0, exchange = 0, guard = 0, output = 0;
+    long refreshed = 0;      // mappings that kept every pack (velocities refreshed only)
+    long grains_mapped = 0;  // grains mapped anew, summed over the mappings
   } times_;
   double run_start_ = 0;
   long run_first_lb_step_ = 0;  // lb_steps_ at this run's setup

@@ -23,6 +23,8 @@ class CoupledFluidOn final : public CoupledFluid {
       throw std::invalid_argument("lbm::CoupledFluid: remap_tolerance = " +
                                   std::to_string(setup.remap_tolerance) + " must be finite");
     imb_.set_remap_tolerance(setup.remap_tolerance);
+    imb_.set_remap_decision(
+        [this](bool mine) { return fluid_.communicator().sum(mine ? 1.0 : 0.0) > 0.0; });
     solver().add_sweep([this](Block<L>& block) { apply_sources(block); });  // after the IMB sweep
   }
 
@@ -35,6 +37,8 @@ class CoupledFluidOn final : public CoupledFluid {
   }
   const std::vector<imb::ParticleLoad>& loads() const override { return imb_.loads(); }
   std::size_t covered_cells() const override { return imb_.covered_cells(); }
+  int mapped_particles() const override { return imb_.mapped_particles(); }
+  bool refreshed_only() const override { return imb_.refreshed_only(); }
 
   void set_sources(std::vector<FluidSource> sources) override {
     const Box box = owned_box();

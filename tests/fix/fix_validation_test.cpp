@@ -51,6 +51,36 @@ TEST(FixLbImb, SettlingDiscMatchesFaxen) {
           .add("command", "bplbm -in examples/validation/settling_disc_faxen/in.settling_disc")));
 }
 
+// The settling run with remap_tolerance 0.05 cells (the disc is mapped again once it has moved
+// that far; in between only its velocity is refreshed in the kept packs): the terminal velocity
+// moves by 3.5e-5 of itself against mapping every step (bound 1e-4) and still matches Faxen.
+TEST(FixLbImb, SettlingDiscRemapToleranceBoundsTheChange) {
+  bplbm::Stopwatch clock;
+  const auto every = bplbm_test::run_bplbm("faxen_every", settling, {{"t_end", "0.1"}});
+  ASSERT_EQ(every.status, 0) << bplbm_test::tail(every.text);
+  const auto lagging = bplbm_test::run_bplbm("faxen_tolerance", settling,
+                                             {{"t_end", "0.1"}, {"remap_tolerance", "0.05"}});
+  ASSERT_EQ(lagging.status, 0) << bplbm_test::tail(lagging.text);
+  const auto v_every = bplbm_test::numbers_after(every.text, "settling_disc_faxen_w4 u_terminal");
+  const auto v_lagging =
+      bplbm_test::numbers_after(lagging.text, "settling_disc_faxen_w4 u_terminal");
+  ASSERT_EQ(v_every.size(), 2u) << bplbm_test::tail(every.text);
+  ASSERT_EQ(v_lagging.size(), 2u) << bplbm_test::tail(lagging.text);
+  EXPECT_NEAR(v_lagging[0], v_lagging[1], 0.03 * v_lagging[1]);
+  EXPECT_NE(lagging.text.find("LB steps kept every pack (remap_tolerance 0.05 cells)"),
+            std::string::npos);
+  EXPECT_TRUE(bplbm::report_relative(
+      "settling_disc_remap_tolerance", "u_terminal", v_lagging[0], v_every[0], 1e-4,
+      clock.seconds(),
+      bplbm::JsonLine()
+          .add("source", "the same run mapped every step")
+          .add("remap_tolerance", 0.05)
+          .add("u_terminal_faxen", v_lagging[1])
+          .add("command",
+               "bplbm -in examples/validation/settling_disc_faxen/in.settling_disc "
+               "-var t_end 0.1 -var remap_tolerance 0.05")));
+}
+
 // The same settling run on 1, 2 and 4 ranks: the trajectories agree to round-off (the DEM and
 // the partial IMB loads are summed in a different order across ranks).
 TEST(FixLbImb, SettlingTrajectoryIndependentOfRankCount) {

@@ -294,6 +294,41 @@ TEST_F(Hydrofrac, TwoRanksAgreeWithOne) {
                                      ranks));
 }
 
+// in.hydrofrac maps a grain again once it has moved 0.05 cells (fix lb/imb remap_tolerance; in
+// between only the velocities in its packs are refreshed): against mapping every grain at every
+// step, the breakdown pressure moves by 6.5e-4 of itself (bound 2e-3), the broken bonds and the
+// crack axis stay (5%, 1 degree).
+TEST_F(Hydrofrac, RemapToleranceBoundsTheChange) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto& lagging = aniso_x(1);
+  const auto every = fracture("remap_every", {{"remap_tolerance", "0"}});
+  ASSERT_EQ(lagging.status, 0) << tail(lagging.text);
+  ASSERT_EQ(every.status, 0) << tail(every.text);
+  const auto rows_lagging = read_table(lagging.dir + "/breaks.txt");
+  const auto rows_every = read_table(every.dir + "/breaks.txt");
+  ASSERT_GT(rows_lagging.size(), 10u);
+  ASSERT_GT(rows_every.size(), 10u);
+  const double p_lagging = rows_lagging[peak_row(rows_lagging)][kPressure];
+  const double p_every = rows_every[peak_row(rows_every)][kPressure];
+  const double w = clock.seconds();
+  const bplbm::JsonLine setting = bplbm::JsonLine()
+                                      .add("remap_tolerance", 0.05)
+                                      .add("compared_with", "the same run mapped every step");
+  EXPECT_TRUE(bplbm::report_relative("hydrofrac_remap_tolerance", "breakdown_pressure", p_lagging,
+                                     p_every, 2e-3, w, setting));
+  const double broken_lagging = rows_lagging.back()[kTensile] + rows_lagging.back()[kShear];
+  const double broken_every = rows_every.back()[kTensile] + rows_every.back()[kShear];
+  ASSERT_GT(broken_every, 0.0);
+  EXPECT_TRUE(bplbm::report_relative("hydrofrac_remap_tolerance", "broken_bonds", broken_lagging,
+                                     broken_every, 0.05, w, setting));
+  const Orientation a = crack_orientation(lagging.text), b = crack_orientation(every.text);
+  ASSERT_GT(b.cracks, 5);
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_remap_tolerance", "crack_angle_difference_deg",
+                                     axis_difference(a.angle_deg, b.angle_deg), 0.0, 1.0, w,
+                                     setting));
+}
+
 // Drained outer boundary (the anisotropic case): the fluid mass changes by rho times the
 // injected volume less the volume that left through the box faces (fix lb/imb's outflow,
 // counted from the populations that cross the faces).

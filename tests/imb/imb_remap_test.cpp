@@ -33,15 +33,25 @@ std::vector<Particle> grains_2d(int s) {
   return grains;
 }
 
+// The grains of grains_2d with the moving one moved on every fifth step only: on the other steps
+// every grain keeps its coverage, except at step 1, where grain 13 starts to spin.
+std::vector<Particle> grains_2d_intermittent(int s) {
+  std::vector<Particle> grains = grains_2d(s);
+  for (Particle& p : grains)
+    if (p.id == 12) p.centre = {40.0 + 0.013 * (s / 5 * 5), 30.2 + 0.004 * (s / 5 * 5), 0};
+  return grains;
+}
+
 std::vector<Particle> grains_3d(int s) {
   return {particle(1, {9.2, 10.1, 11.3}, 4.2),
           particle(2, {16.0 + 0.02 * s, 14.3, 12.2}, 3.6, {0.02, 0, 0}, {0, 0.001, 0})};
 }
 
 struct Run {
-  std::vector<double> loads;  // force and torque components of every grain, every step
-  std::vector<double> fluid;  // density and velocity of every cell at the end
-  std::vector<int> mapped;    // particles mapped per step
+  std::vector<double> loads;    // force and torque components of every grain, every step
+  std::vector<double> fluid;    // density and velocity of every cell at the end
+  std::vector<int> mapped;      // particles mapped per step
+  std::vector<bool> refreshed;  // steps that refreshed the velocities of unchanged packs only
 };
 
 template <class L>
@@ -57,6 +67,7 @@ Run run(const std::array<int, 3>& size, std::vector<Particle> (*grains)(int), in
   for (int s = 0; s < steps; ++s) {
     imb.set_particles(grains(s));
     result.mapped.push_back(imb.mapped_particles());
+    result.refreshed.push_back(imb.refreshed_only());
     fluid.step();
     for (const auto& load : imb.loads())
       for (int d = 0; d < 3; ++d) {
@@ -95,6 +106,33 @@ TEST(ImbRemap, SkippingUnchangedGrainsIsBitwiseMappingEveryStep3D) {
   EXPECT_TRUE(bitwise_equal(skipping.loads, every.loads));
   EXPECT_TRUE(bitwise_equal(skipping.fluid, every.fluid));
   for (int s = 1; s < 12; ++s) EXPECT_EQ(skipping.mapped[s], 1) << "step " << s;
+}
+
+// Where every grain keeps its coverage, the packs are kept and only the velocities in them are
+// refreshed (spinning grains, changing velocities, shared cells): bitwise the full mapping.
+TEST(ImbRemap, RefreshingTheVelocitiesOfUnchangedPacksIsBitwiseMappingEveryStep2D) {
+  const auto skipping = run<lbm::D2Q9>({64, 48, 1}, grains_2d_intermittent, 60, 0.0);
+  const auto every = run<lbm::D2Q9>({64, 48, 1}, grains_2d_intermittent, 60, -1.0);
+  EXPECT_TRUE(bitwise_equal(skipping.loads, every.loads));
+  EXPECT_TRUE(bitwise_equal(skipping.fluid, every.fluid));
+  for (int s = 0; s < 60; ++s) {
+    EXPECT_EQ(skipping.refreshed[s], s % 5 != 0 && s != 1) << "step " << s;
+    EXPECT_FALSE(every.refreshed[s]);
+  }
+}
+
+std::vector<Particle> grains_3d_intermittent(int s) {
+  const int moved = s / 3 * 3;
+  return {particle(1, {9.2, 10.1, 11.3}, 4.2, {0, 0, 0}, {0.001 * std::cos(0.3 * s), 0, 0}),
+          particle(2, {16.0 + 0.02 * moved, 14.3, 12.2}, 3.6, {0.02, 0, 0}, {0, 0.001, 0})};
+}
+
+TEST(ImbRemap, RefreshingTheVelocitiesOfUnchangedPacksIsBitwiseMappingEveryStep3D) {
+  const auto skipping = run<lbm::D3Q19>({24, 24, 24}, grains_3d_intermittent, 12, 0.0);
+  const auto every = run<lbm::D3Q19>({24, 24, 24}, grains_3d_intermittent, 12, -1.0);
+  EXPECT_TRUE(bitwise_equal(skipping.loads, every.loads));
+  EXPECT_TRUE(bitwise_equal(skipping.fluid, every.fluid));
+  for (int s = 0; s < 12; ++s) EXPECT_EQ(skipping.refreshed[s], s % 3 != 0) << "step " << s;
 }
 
 // The drag of a disc towed at u through a periodic box of fluid at rest, at every step, remapped

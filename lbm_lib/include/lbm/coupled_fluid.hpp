@@ -67,6 +67,10 @@ class CoupledFluid {
   // the load that comes from this rank's cells (sum over ranks for the total).
   virtual const std::vector<imb::ParticleLoad>& loads() const = 0;
   virtual std::size_t covered_cells() const = 0;
+  // Particles the last set_particles mapped anew (the others kept their coverage), and whether
+  // it kept every pack and refreshed only their velocities (remap_tolerance).
+  virtual int mapped_particles() const = 0;
+  virtual bool refreshed_only() const = 0;
 
   // Replaces the sources (not collective); the mass added through source s so far is kept
   // while a source s is given again. Source s's density (pressure kind) or mass rate

@@ -176,7 +176,10 @@ class Solver {
     solid_ = std::move(is_solid);
     solid_dirty_ = true;
     dirty_ = true;
+    ++solid_version_;
   }
+  // Counts the set_solid calls: what a cached map of the solid cells compares against.
+  long solid_version() const { return solid_version_; }
   // Changes which fluid cells are `excluded` (e.g. the IMB's covered cells, every coupling
   // step): `edit(flags)` sets flags[block().index(x, y, z)] to fluid or excluded; before the next
   // step just the row spans are rebuilt, a byte scan of the flags.
@@ -622,6 +625,7 @@ class Solver {
   bool dirty_ = true;
   bool spans_dirty_ = false;
   bool solid_dirty_ = false;
+  long solid_version_ = 0;
   long time_ = 0;
 };
 

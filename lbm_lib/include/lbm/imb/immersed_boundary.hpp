@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -104,28 +105,46 @@ class ImmersedBoundary {
     window.lo[0] = window.lo[0] / W * W;
     window.hi[0] = (window.hi[0] + W - 1) / W * W;
     find_kept();
-    coverage_.build(domain, particles_, window, kept_.data());
-    previous_index_.swap(cell_index_);
-    cell_index_.clear();
-    build_packs();
-    if (cell_index_ != previous_index_) {  // both lists are in increasing cell order
-      solver_.update_excluded([&](std::uint8_t* flags) {
-        for (Index i : previous_index_) flags[i] = fluid;
-        for (Index i : cell_index_) flags[i] = excluded;
-      });
+    if (scene_unchanged(domain, window)) {
+      refresh_velocities();
+      mapped_particles_ = 0;
+      refreshed_only_ = true;
+    } else {
+      refreshed_only_ = false;
+      coverage_.build(domain, particles_, window, kept_.data());
+      mapped_particles_ = coverage_.mapped_particles();
+      previous_index_.swap(cell_index_);
+      cell_index_.clear();
+      build_packs();
+      if (cell_index_ != previous_index_) {  // both lists are in increasing cell order
+        solver_.update_excluded([&](std::uint8_t* flags) {
+          for (Index i : previous_index_) flags[i] = fluid;
+          for (Index i : cell_index_) flags[i] = excluded;
+        });
+      }
+      record_scene(domain, window);
     }
     loads_.assign(particles_.size(), ParticleLoad{});
     for (std::size_t p = 0; p < particles_.size(); ++p) loads_[p].id = particles_[p].id;
   }
 
-  // A particle whose centre and radius each differ by at most `cells` (lattice cells, >= 0) from
-  // those it was last mapped with (matched by id) keeps that coverage, lever arms included; its
-  // velocities are refreshed. The default 0 keeps only exactly unchanged particles: the result
-  // is bitwise that of mapping every particle; < 0 maps every particle at every call.
+  // While every particle's centre and radius each differ by at most `cells` (lattice cells,
+  // >= 0) from those it was last mapped with (matched by id), all keep that coverage, lever arms
+  // included, and only the velocities in the packs are refreshed. When one moves farther (or a
+  // particle is new), every particle that moved at all is mapped anew. The default 0 keeps
+  // only exactly unchanged particles: the result is bitwise that of mapping every particle;
+  // < 0 maps every particle at every call.
   void set_remap_tolerance(double cells) { remap_tolerance_ = cells; }
+  // Where several blocks map the same particles (MPI), whether a remapping is due must be
+  // decided together: `any` gets this block's answer and returns whether any block's is true
+  // (e.g. a reduction over the ranks), so that every block keeps the same coverage of a particle.
+  void set_remap_decision(std::function<bool(bool)> any) { any_block_remaps_ = std::move(any); }
   double remap_tolerance() const { return remap_tolerance_; }
-  // Particles the last set_particles mapped (the others kept their coverage).
-  int mapped_particles() const { return coverage_.mapped_particles(); }
+  // Particles the last set_particles mapped (the others kept their coverage; 0 where every
+  // particle kept it and only the velocities of the packs were refreshed).
+  int mapped_particles() const { return mapped_particles_; }
+  // Whether the last set_particles kept every pack and refreshed only their velocities.
+  bool refreshed_only() const { return refreshed_only_; }
 
   // Force and torque on each particle (in the order given to set_particles) from the last step.
   const std::vector<ParticleLoad>& loads() const { return loads_; }
@@ -153,6 +172,13 @@ class ImmersedBoundary {
     bool translating;
     std::array<double, 3> arm0;
   };
+  // What a pack's velocity inputs are computed from, kept for refresh_velocities: the global
+  // cell of lane 0, the lanes its owner covers and the centre of the owner's image.
+  struct PackGeometry {
+    std::array<int, 3> cell0;
+    std::uint32_t covered;
+    std::array<double, 3> centre;
+  };
   // The solid input of a covered cell with total fraction eps: its weight B where every cell
   // relaxes with the run's tau (computed here once per mapping), eps with LES (B needs the cell's
   // Smagorinsky time; collide_covered computes it).
@@ -179,6 +205,95 @@ class ImmersedBoundary {
   };
   static constexpr int load_fields = D + (D == 2 ? 1 : 3);  // force, torque (z only in 2D)
 
+  static bool spinning(const Particle& p) {
+    return p.angular_velocity != std::array<double, 3>{0, 0, 0};
+  }
+
+  // Whether the packs of the last mapping still hold: every particle kept its coverage, in the
+  // same order and number, none started or stopped spinning (which changes a pack's inputs),
+  // and the lattice, the solid cells and the relaxation time are those it was mapped on.
+  bool scene_unchanged(const Domain& domain, const CellWindow& window) const {
+    if (!scene_.mapped || scene_.spinning.size() != particles_.size() ||
+        domain.size != scene_.domain.size || domain.periodic != scene_.domain.periodic ||
+        window.lo != scene_.window.lo || window.hi != scene_.window.hi ||
+        solver_.solid_version() != scene_.solid_version || solver_.relaxation().tau != scene_.tau ||
+        solver_.config().les() != scene_.les)
+      return false;
+    for (std::size_t p = 0; p < particles_.size(); ++p)
+      if (kept_[p] != static_cast<int>(p) || spinning(particles_[p]) != scene_.spinning[p])
+        return false;
+    return true;
+  }
+  void record_scene(const Domain& domain, const CellWindow& window) {
+    scene_.mapped = true;
+    scene_.domain = domain;
+    scene_.window = window;
+    scene_.solid_version = solver_.solid_version();
+    scene_.tau = solver_.relaxation().tau;
+    scene_.les = solver_.config().les();
+    scene_.spinning.resize(particles_.size());
+    for (std::size_t p = 0; p < particles_.size(); ++p)
+      scene_.spinning[p] = spinning(particles_[p]);
+  }
+
+  // The inputs that depend on the particles' velocities, for an unchanged coverage: u_s in the
+  // covered lanes of each spinning owner's pack, the shares' velocities and moments of the packs
+  // without owner; the same values, in the same order of operations, as build_packs.
+  void refresh_velocities() {
+    const std::size_t n_packs = packs_.size();
+    for (std::size_t k = 0; k < n_packs; ++k) {
+      const CoveredPack& pack = packs_[k];
+      T* in = input_.data() + pack.input;
+      if (pack.owner >= 0) {
+        if (pack.translating) continue;  // the sweep reads the owner's velocity
+        const PackGeometry& g = pack_geometry_[k];
+        const Particle& owner = particles_[pack.owner];
+        for (int lane = 0; lane < W; ++lane)
+          if (g.covered >> lane & 1u) {
+            const std::array<double, 3> arm{(g.cell0[0] + lane) - g.centre[0],
+                                            g.cell0[1] - g.centre[1], g.cell0[2] - g.centre[2]};
+            const std::array<double, 3> us = surface_velocity(owner, arm);
+            for (int d = 0; d < D; ++d) in[(1 + d) * W + lane] = T(us[d]);
+          }
+        continue;
+      }
+      const std::size_t end = pack_share_end_[k];
+      for (std::size_t s = k == 0 ? 0 : pack_share_end_[k - 1]; s < end;) {
+        const int lane = pack_shares_[s].lane;
+        ShareMoments m;
+        for (; s < end && pack_shares_[s].lane == lane; ++s) {
+          PackShare& share = pack_shares_[s];
+          share.velocity =
+              surface_velocity(particles_[segment_particle_[share.segment]], share.arm);
+          m.add(share.weight, share.velocity);
+        }
+        m.write(in + lane, pack.shared);
+      }
+    }
+  }
+
+  // The share moments of a covered cell: m1 = sum w_n u_s,n and m2 = sum w_n u_s,n u_s,n,
+  // written to a pack lane as m1 and (shared packs) the covariance m2 - m1 m1.
+  struct ShareMoments {
+    double m1[3] = {0, 0, 0}, m2[6] = {0, 0, 0, 0, 0, 0};
+    void add(double w, const std::array<double, 3>& us) {
+      const double uu[6] = {us[0] * us[0], us[1] * us[1], us[2] * us[2],
+                            us[0] * us[1], us[0] * us[2], us[1] * us[2]};
+      for (int d = 0; d < 3; ++d) m1[d] += w * us[d];
+      for (int c = 0; c < 6; ++c) m2[c] += w * uu[c];
+    }
+    void write(T* lane_input, bool shared) const {
+      for (int d = 0; d < D; ++d) lane_input[(1 + d) * W] = T(m1[d]);
+      if (!shared) return;
+      const double mm[6] = {m1[0] * m1[0], m1[1] * m1[1], m1[2] * m1[2],
+                            m1[0] * m1[1], m1[0] * m1[2], m1[1] * m1[2]};
+      for (int c = 0; c < m2_count; ++c) {
+        const int a = m2_component[c];
+        lane_input[(1 + D + c) * W] = T(m2[a] - mm[a]);
+      }
+    }
+  };
+
   // Lays out the lines of W cells (aligned in global x) that hold covered cells as packs, in
   // increasing block index, with their per-lane inputs; lists the block indices they update
   // (cell_index_), the load segments (one per particle and pack) and each particle's segments.
@@ -190,6 +305,7 @@ class ImmersedBoundary {
     const auto& lo = block.offset();
     const auto& n = block.extent();
     packs_.clear();
+    pack_geometry_.clear();
     input_.clear();
     pack_shares_.clear();
     pack_share_end_.clear();
@@ -251,6 +367,8 @@ class ImmersedBoundary {
     const long x_begin = std::max<long>(x0 - block_x, 0);
     const long x_end = std::min<long>(x0 + W - block_x, block_nx);
     const CoveredRun* only = count == 1 ? &runs[meeting[0]] : nullptr;
+    const int row_y = static_cast<int>(y + block.offset()[1]);
+    const int row_z = static_cast<int>(z + block.offset()[2]);
     int m = 0;  // without shared cells: the first meeting run not before the cell
     // A pack holds the cells of one global line: where the block's x offset is not a multiple
     // of W, a line of the block also holds the end of the global line before it, in a pack of
@@ -260,14 +378,14 @@ class ImmersedBoundary {
       const Index i = block.index(static_cast<int>(x), y, z);
       if (flags[i] == solid) continue;
       const int lane = static_cast<int>(x % W);
+      const int gx = static_cast<int>(x + block_x);
       if (!opened || packs_.back().base != i - lane) {
         opened = true;
         finish_pack();
-        start_pack(i - lane, shared, only);
+        start_pack(i - lane, shared, only, {gx - lane, row_y, row_z});
       }
       packs_.back().lanes |= 1u << lane;
       cell_index_.push_back(i);
-      const int gx = static_cast<int>(x + block_x);
       if (only) {
         if (gx >= only->begin && gx < only->end) add_run_cell(*only, gx, lane, rim);
         continue;
@@ -276,6 +394,7 @@ class ImmersedBoundary {
         while (m < count && runs[meeting[m]].end <= gx) ++m;
         if (m == count || runs[meeting[m]].begin > gx) continue;
         const CoveredRun& run = runs[meeting[m]];
+        pack_geometry_.back().centre = run.centre;  // one owner's, if it turns out to be one
         const CellShare share{run.particle, run.fraction(gx, rim), run.arm(gx)};
         add_covered_cell(share.fraction, &share, 1, lane);
         continue;
@@ -287,8 +406,10 @@ class ImmersedBoundary {
     }
   }
 
-  // Opens the pack of block index `base`; `only`: the one run its line meets.
-  void start_pack(Index base, bool shared, const CoveredRun* only) {
+  // Opens the pack of block index `base`, global cell `cell0` in lane 0; `only`: the one run its
+  // line meets.
+  void start_pack(Index base, bool shared, const CoveredRun* only,
+                  const std::array<int, 3>& cell0) {
     const bool translating =
         only && particles_[only->particle].angular_velocity == std::array<double, 3>{0, 0, 0};
     CoveredPack& pack = packs_.emplace_back();  // in place: a 64-byte copy stalled on its stores
@@ -300,6 +421,7 @@ class ImmersedBoundary {
     pack.segment = static_cast<int>(segment_particle_.size());
     pack.translating = translating;
     pack.arm0 = {0, 0, 0};
+    pack_geometry_.push_back({cell0, 0u, {0, 0, 0}});
     // u_s = v + omega x arm is v exactly where omega = 0: a translating owner needs B alone.
     const int fields = shared ? fields_shared : (translating ? 1 : fields_single);
     input_.resize(input_.size() + fields * W, T(0));
@@ -315,6 +437,8 @@ class ImmersedBoundary {
     T* in = input_.data() + pack.input + lane;
     const double eps = run.fraction(gx, rim);
     in[0] = T(eps == 1.0 ? full_input_ : solid_input(eps));
+    pack_geometry_.back().covered |= 1u << lane;
+    pack_geometry_.back().centre = run.centre;
     const std::array<double, 3> arm = run.arm(gx);
     if (run_lanes_++ == 0) {  // the lever arm of lane 0, as the shares' path computes it
       run_arm0_ = arm;
@@ -331,15 +455,12 @@ class ImmersedBoundary {
     ++covered_cells_;
     CoveredPack& pack = packs_.back();
     T* in = input_.data() + pack.input + lane;
-    double m1[3] = {0, 0, 0}, m2[6] = {0, 0, 0, 0, 0, 0};
+    ShareMoments m;
     for (int s = 0; s < count; ++s) {
       const CellShare& share = shares[s];
       const double w = share.fraction / fraction;
       const std::array<double, 3> us = surface_velocity(particles_[share.particle], share.arm);
-      const double uu[6] = {us[0] * us[0], us[1] * us[1], us[2] * us[2],
-                            us[0] * us[1], us[0] * us[2], us[1] * us[2]};
-      for (int d = 0; d < 3; ++d) m1[d] += w * us[d];
-      for (int k = 0; k < 6; ++k) m2[k] += w * uu[k];
+      m.add(w, us);
       LaneShare& ls = lane_shares_.emplace_back();  // in place: a copy stalled on its stores
       ls.lane = lane;
       ls.particle = share.particle;
@@ -349,15 +470,9 @@ class ImmersedBoundary {
       ls.share.velocity = us;
       ls.share.arm = share.arm;
     }
+    pack_geometry_.back().covered |= 1u << lane;
     in[0] = T(solid_input(fraction));
-    for (int d = 0; d < D; ++d) in[(1 + d) * W] = T(m1[d]);
-    if (!pack.shared) return;
-    const double mm[6] = {m1[0] * m1[0], m1[1] * m1[1], m1[2] * m1[2],
-                          m1[0] * m1[1], m1[0] * m1[2], m1[1] * m1[2]};
-    for (int k = 0; k < m2_count; ++k) {
-      const int a = m2_component[k];
-      in[(1 + D + k) * W] = T(m2[a] - mm[a]);
-    }
+    m.write(in, pack.shared);
   }
 
   // Classifies the open pack: one owner (a single load segment summed in SIMD), or a segment
@@ -415,8 +530,11 @@ class ImmersedBoundary {
     pack_share_end_.push_back(pack_shares_.size());
   }
 
-  // For each particle, the index in the last mapping's list of the same id if it moved by at
-  // most the tolerance (kept_), else -1; records the centre and radius each is mapped with.
+  // For each particle, the index in the last mapping's list of the same id (kept_) if it keeps
+  // that coverage, else -1; records the centre and radius each is mapped with. While every
+  // particle is matched and within the tolerance of where it was mapped, all keep their
+  // coverage; otherwise the packs are rebuilt anyway, and every particle that moved at all is
+  // mapped anew (its lag starts again from 0), only the exactly unchanged ones keep theirs.
   void find_kept() {
     const std::size_t n = particles_.size();
     kept_.assign(n, -1);
@@ -424,7 +542,7 @@ class ImmersedBoundary {
     mapped.resize(n);
     for (std::size_t p = 0; p < n; ++p)
       mapped[p] = {particles_[p].id, particles_[p].centre, particles_[p].radius};
-    if (remap_tolerance_ >= 0.0 && !mapped_at_.empty()) {
+    if (remap_tolerance_ >= 0.0) {  // (collective with a remap decision: on every block)
       const double tolerance = remap_tolerance_;
       bool by_index = true;  // the usual case: the same particles in the same order
       for (std::size_t p = 0; p < n && by_index; ++p)
@@ -435,6 +553,17 @@ class ImmersedBoundary {
           previous_ids_[q] = {mapped_at_[q].id, static_cast<int>(q)};
         std::sort(previous_ids_.begin(), previous_ids_.end());
       }
+      // How far particle p is from where its match q was mapped: squared centre distance, radius.
+      const auto moved = [&](std::size_t p, int q) {
+        const MappedAt& before = mapped_at_[q];
+        double moved2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+          const double dx = particles_[p].centre[d] - before.centre[d];
+          moved2 += dx * dx;
+        }
+        return std::pair<double, double>{moved2, std::fabs(particles_[p].radius - before.radius)};
+      };
+      bool remapping = false;
       for (std::size_t p = 0; p < n; ++p) {
         int q = static_cast<int>(p);
         if (!by_index) {
@@ -445,18 +574,24 @@ class ImmersedBoundary {
                               (it + 1 == previous_ids_.end() || (it + 1)->first != key.first);
           q = unique ? it->second : -1;
         }
+        kept_[p] = q;
+        if (q < 0) {
+          remapping = true;
+          continue;
+        }
+        const auto [moved2, radius_change] = moved(p, q);
+        remapping = remapping || moved2 > tolerance * tolerance || radius_change > tolerance;
+      }
+      if (any_block_remaps_) remapping = any_block_remaps_(remapping);
+      for (std::size_t p = 0; p < n; ++p) {
+        const int q = kept_[p];
         if (q < 0) continue;
-        const MappedAt& before = mapped_at_[q];
-        double moved2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-          const double dx = particles_[p].centre[d] - before.centre[d];
-          moved2 += dx * dx;
+        const auto [moved2, radius_change] = moved(p, q);
+        if (remapping && (moved2 > 0.0 || radius_change > 0.0)) {
+          kept_[p] = -1;
+          continue;
         }
-        if (moved2 <= tolerance * tolerance &&
-            std::fabs(particles_[p].radius - before.radius) <= tolerance) {
-          kept_[p] = q;
-          mapped[p] = before;
-        }
+        mapped[p] = mapped_at_[q];
       }
     }
     mapped_at_.swap(mapped);
@@ -708,6 +843,7 @@ class ImmersedBoundary {
     double radius;
   };
   double remap_tolerance_ = 0.0;
+  std::function<bool(bool)> any_block_remaps_;
   std::vector<MappedAt> mapped_at_, next_mapped_at_;
   std::vector<int> kept_;
   std::vector<std::pair<long, int>> previous_ids_;
@@ -715,6 +851,19 @@ class ImmersedBoundary {
   std::vector<Index> previous_index_;  // those of the previous mapping
   std::size_t covered_cells_ = 0;
   std::vector<CoveredPack> packs_;
+  std::vector<PackGeometry> pack_geometry_;  // per pack
+  int mapped_particles_ = 0;
+  bool refreshed_only_ = false;
+  // What the packs were built for (scene_unchanged).
+  struct Scene {
+    bool mapped = false;
+    Domain domain;
+    CellWindow window;
+    long solid_version = 0;
+    T tau = 0;
+    bool les = false;
+    std::vector<bool> spinning;  // per particle
+  } scene_;
   std::vector<T> input_;  // per pack: fields_single or fields_shared lines of W values
   std::vector<LaneShare> lane_shares_;       // of the pack being mapped
   const CoveredRun* pack_run_ = nullptr;     // the one run the open pack's line meets, if so
