@@ -34,7 +34,7 @@ std::vector<Particle> grains_2d(int s) {
 }
 
 // The grains of grains_2d with the moving one moved on every fifth step only: on the other steps
-// every grain keeps its coverage, except at step 1, where grain 13 starts to spin.
+// every grain keeps its coverage (grain 13 starts to spin at step 1, grain 14 changes speed).
 std::vector<Particle> grains_2d_intermittent(int s) {
   std::vector<Particle> grains = grains_2d(s);
   for (Particle& p : grains)
@@ -116,7 +116,7 @@ TEST(ImbRemap, RefreshingTheVelocitiesOfUnchangedPacksIsBitwiseMappingEveryStep2
   EXPECT_TRUE(bitwise_equal(skipping.loads, every.loads));
   EXPECT_TRUE(bitwise_equal(skipping.fluid, every.fluid));
   for (int s = 0; s < 60; ++s) {
-    EXPECT_EQ(skipping.refreshed[s], s % 5 != 0 && s != 1) << "step " << s;
+    EXPECT_EQ(skipping.refreshed[s], s % 5 != 0) << "step " << s;
     EXPECT_FALSE(every.refreshed[s]);
   }
 }

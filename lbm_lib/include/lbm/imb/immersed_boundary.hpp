@@ -59,7 +59,7 @@ class ImmersedBoundary {
   // 2D discs have no z velocity.
   static constexpr int m2_count = D == 2 ? 3 : 6;
   static constexpr int m2_component[6] = {0, 1, D == 2 ? 3 : 2, 3, 4, 5};
-  static constexpr int fields_single = 1 + D;  // B (eps with LES), m1 (B alone: translating)
+  static constexpr int fields_single = 1 + D;  // B (eps with LES), m1 (B alone: an owner's)
   static constexpr int fields_shared = 1 + D + m2_count;
 
  public:
@@ -160,8 +160,8 @@ class ImmersedBoundary {
   // W), a bit per lane it updates, where its inputs start, whether particles share a cell, and
   // its first load segment. A pack whose covered lanes are all covered by one particle alone
   // (`owner`, through one periodic image) sums that particle's load in SIMD; its lever arm is
-  // arm0 + (lane, 0, 0); if that particle does not spin (`translating`), u_s is its velocity in
-  // every lane and the pack's inputs are B alone. Other packs sum their shares one by one.
+  // arm0 + (lane, 0, 0), its u_s = v + omega x arm is formed in the sweep from the particle's
+  // motion, and its inputs are B alone. Other packs sum their shares one by one.
   struct CoveredPack {
     Index base;
     Index input;
@@ -169,15 +169,7 @@ class ImmersedBoundary {
     bool shared;
     int owner;  // -1: several particles or shared cells
     int segment;
-    bool translating;
     std::array<double, 3> arm0;
-  };
-  // What a pack's velocity inputs are computed from, kept for refresh_velocities: the global
-  // cell of lane 0, the lanes its owner covers and the centre of the owner's image.
-  struct PackGeometry {
-    std::array<int, 3> cell0;
-    std::uint32_t covered;
-    std::array<double, 3> centre;
   };
   // The solid input of a covered cell with total fraction eps: its weight B where every cell
   // relaxes with the run's tau (computed here once per mapping), eps with LES (B needs the cell's
@@ -205,23 +197,18 @@ class ImmersedBoundary {
   };
   static constexpr int load_fields = D + (D == 2 ? 1 : 3);  // force, torque (z only in 2D)
 
-  static bool spinning(const Particle& p) {
-    return p.angular_velocity != std::array<double, 3>{0, 0, 0};
-  }
-
   // Whether the packs of the last mapping still hold: every particle kept its coverage, in the
-  // same order and number, none started or stopped spinning (which changes a pack's inputs),
-  // and the lattice, the solid cells and the relaxation time are those it was mapped on.
+  // same order and number, and the lattice, the solid cells and the relaxation time are those
+  // it was mapped on.
   bool scene_unchanged(const Domain& domain, const CellWindow& window) const {
-    if (!scene_.mapped || scene_.spinning.size() != particles_.size() ||
+    if (!scene_.mapped || scene_.particles != particles_.size() ||
         domain.size != scene_.domain.size || domain.periodic != scene_.domain.periodic ||
         window.lo != scene_.window.lo || window.hi != scene_.window.hi ||
         solver_.solid_version() != scene_.solid_version || solver_.relaxation().tau != scene_.tau ||
         solver_.config().les() != scene_.les)
       return false;
     for (std::size_t p = 0; p < particles_.size(); ++p)
-      if (kept_[p] != static_cast<int>(p) || spinning(particles_[p]) != scene_.spinning[p])
-        return false;
+      if (kept_[p] != static_cast<int>(p)) return false;
     return true;
   }
   void record_scene(const Domain& domain, const CellWindow& window) {
@@ -231,32 +218,18 @@ class ImmersedBoundary {
     scene_.solid_version = solver_.solid_version();
     scene_.tau = solver_.relaxation().tau;
     scene_.les = solver_.config().les();
-    scene_.spinning.resize(particles_.size());
-    for (std::size_t p = 0; p < particles_.size(); ++p)
-      scene_.spinning[p] = spinning(particles_[p]);
+    scene_.particles = particles_.size();
   }
 
-  // The inputs that depend on the particles' velocities, for an unchanged coverage: u_s in the
-  // covered lanes of each spinning owner's pack, the shares' velocities and moments of the packs
-  // without owner; the same values, in the same order of operations, as build_packs.
+  // The inputs that depend on the particles' velocities, for an unchanged coverage: the shares'
+  // velocities and moments of the packs without owner (an owner's u_s is formed in the sweep),
+  // the same values, in the same order of operations, as build_packs.
   void refresh_velocities() {
     const std::size_t n_packs = packs_.size();
     for (std::size_t k = 0; k < n_packs; ++k) {
       const CoveredPack& pack = packs_[k];
+      if (pack.owner >= 0) continue;
       T* in = input_.data() + pack.input;
-      if (pack.owner >= 0) {
-        if (pack.translating) continue;  // the sweep reads the owner's velocity
-        const PackGeometry& g = pack_geometry_[k];
-        const Particle& owner = particles_[pack.owner];
-        for (int lane = 0; lane < W; ++lane)
-          if (g.covered >> lane & 1u) {
-            const std::array<double, 3> arm{(g.cell0[0] + lane) - g.centre[0],
-                                            g.cell0[1] - g.centre[1], g.cell0[2] - g.centre[2]};
-            const std::array<double, 3> us = surface_velocity(owner, arm);
-            for (int d = 0; d < D; ++d) in[(1 + d) * W + lane] = T(us[d]);
-          }
-        continue;
-      }
       const std::size_t end = pack_share_end_[k];
       for (std::size_t s = k == 0 ? 0 : pack_share_end_[k - 1]; s < end;) {
         const int lane = pack_shares_[s].lane;
@@ -305,7 +278,6 @@ class ImmersedBoundary {
     const auto& lo = block.offset();
     const auto& n = block.extent();
     packs_.clear();
-    pack_geometry_.clear();
     input_.clear();
     pack_shares_.clear();
     pack_share_end_.clear();
@@ -344,7 +316,6 @@ class ImmersedBoundary {
         line = extends ? line + 1 : (s < last ? runs[s].begin / W : -1);
       }
     }
-    finish_pack();
     // Each particle's segments in increasing order: a fixed summation order for any threads.
     segment_begin_.assign(particles_.size() + 1, 0);
     for (int p : segment_particle_) ++segment_begin_[p + 1];
@@ -358,60 +329,101 @@ class ImmersedBoundary {
 
   // The block's cells of the line at global x0 of row (y, z), which the runs `meeting` meet
   // (all among the runs [first, last)); `shared`: some cell of the line has several shares.
+  // A pack holds cells of one global line and one block line: where the block's x offset is not
+  // a multiple of W, the global line lies in two block lines, each part in packs of its own.
   void add_line(long x0, int y, int z, long block_x, int block_nx, const std::size_t* meeting,
                 int count, bool shared, std::size_t first, std::size_t last) {
+    const long x_begin = std::max<long>(x0 - block_x, 0);
+    const long x_end = std::min<long>(x0 + W - block_x, block_nx);
+    for (long xa = x_begin; xa < x_end;) {
+      const long xb = std::min<long>(x_end, (xa / W + 1) * W);
+      if (shared)
+        add_shared_part(xa, xb, y, z, block_x, first, last);
+      else
+        add_owned_part(xa, xb, y, z, block_x, meeting, count);
+      xa = xb;
+    }
+  }
+
+  // Cells [xa, xb) of one block line where no cell has several shares: a pack per run that covers
+  // some of them, owned by its particle (B alone as input; the sweep forms u_s from the
+  // particle's motion); the pack of the first such run also updates the line's fluid cells, and
+  // a line part no run covers is a pack of fluid cells. The packs of one line have disjoint lanes,
+  // so each cell is updated once (block.hpp: a cell's slots are read and written by it alone).
+  void add_owned_part(long xa, long xb, int y, int z, long block_x, const std::size_t* meeting,
+                      int count) {
     const Block<L, T>& block = solver_.block();
     const std::uint8_t* flags = block.flags();
     const auto& runs = coverage_.runs();
     const double* rim = coverage_.rim_fractions();
-    const long x_begin = std::max<long>(x0 - block_x, 0);
-    const long x_end = std::min<long>(x0 + W - block_x, block_nx);
-    const CoveredRun* only = count == 1 ? &runs[meeting[0]] : nullptr;
-    const int row_y = static_cast<int>(y + block.offset()[1]);
-    const int row_z = static_cast<int>(z + block.offset()[2]);
-    int m = 0;  // without shared cells: the first meeting run not before the cell
-    // A pack holds the cells of one global line: where the block's x offset is not a multiple
-    // of W, a line of the block also holds the end of the global line before it, in a pack of
-    // its own (the two packs' lanes are disjoint).
+    const Index base = block.index(static_cast<int>(xa - xa % W), y, z);
+    const long base_x = xa - xa % W + block_x;  // global x of lane 0
+    std::uint32_t covered[Coverage<D>::max_shares] = {};
+    std::uint32_t fluid_lanes = 0u;
+    int m = 0;  // the first meeting run not before the cell
+    for (long x = xa; x < xb; ++x) {
+      const Index i = base + (x - xa + xa % W);
+      if (flags[i] == solid) continue;
+      cell_index_.push_back(i);
+      const int lane = static_cast<int>(x % W);
+      const long gx = x + block_x;
+      while (m < count && runs[meeting[m]].end <= gx) ++m;
+      if (m < count && runs[meeting[m]].begin <= gx)
+        covered[m] |= 1u << lane;
+      else
+        fluid_lanes |= 1u << lane;
+    }
+    for (int r = 0; r < count; ++r) {
+      if (covered[r] == 0u) continue;
+      const CoveredRun& run = runs[meeting[r]];
+      CoveredPack& pack = new_pack(base, false, 1);
+      pack.lanes = covered[r] | fluid_lanes;
+      fluid_lanes = 0u;
+      pack.owner = run.particle;
+      pack.arm0 = run.arm(static_cast<int>(base_x));
+      segment_particle_.push_back(run.particle);
+      T* in = input_.data() + pack.input;
+      for (int lane = 0; lane < W; ++lane)
+        if (covered[r] >> lane & 1u) {
+          const double eps = run.fraction(static_cast<int>(base_x + lane), rim);
+          in[lane] = T(eps == 1.0 ? full_input_ : solid_input(eps));
+          ++covered_cells_;
+        }
+    }
+    if (fluid_lanes != 0u) new_pack(base, false, fields_single).lanes = fluid_lanes;  // m1 = 0
+  }
+
+  // Cells [xa, xb) of one block line where some cell has several shares: one pack, its cells'
+  // shares listed (loads share by share) and their moments as inputs.
+  void add_shared_part(long xa, long xb, int y, int z, long block_x, std::size_t first,
+                       std::size_t last) {
+    const Block<L, T>& block = solver_.block();
+    const std::uint8_t* flags = block.flags();
+    const Index base = block.index(static_cast<int>(xa - xa % W), y, z);
     bool opened = false;
-    for (long x = x_begin; x < x_end; ++x) {
-      const Index i = block.index(static_cast<int>(x), y, z);
+    for (long x = xa; x < xb; ++x) {
+      const Index i = base + (x - xa + xa % W);
       if (flags[i] == solid) continue;
       const int lane = static_cast<int>(x % W);
-      const int gx = static_cast<int>(x + block_x);
-      if (!opened || packs_.back().base != i - lane) {
+      if (!opened) {
         opened = true;
-        finish_pack();
-        start_pack(i - lane, shared, only, {gx - lane, row_y, row_z});
+        new_pack(base, true, fields_shared);
+        lane_shares_.clear();
       }
       packs_.back().lanes |= 1u << lane;
       cell_index_.push_back(i);
-      if (only) {
-        if (gx >= only->begin && gx < only->end) add_run_cell(*only, gx, lane, rim);
-        continue;
-      }
-      if (!shared) {  // runs that do not overlap: at most one covers the cell
-        while (m < count && runs[meeting[m]].end <= gx) ++m;
-        if (m == count || runs[meeting[m]].begin > gx) continue;
-        const CoveredRun& run = runs[meeting[m]];
-        pack_geometry_.back().centre = run.centre;  // one owner's, if it turns out to be one
-        const CellShare share{run.particle, run.fraction(gx, rim), run.arm(gx)};
-        add_covered_cell(share.fraction, &share, 1, lane);
-        continue;
-      }
       CellShare shares[Coverage<D>::max_shares];
       double total = 0.0;
-      const int n_shares = coverage_.cell_shares(first, last, gx, shares, total);
+      const int n_shares =
+          coverage_.cell_shares(first, last, static_cast<int>(x + block_x), shares, total);
       if (n_shares > 0) add_covered_cell(total, shares, n_shares, lane);
     }
+    if (opened) list_shares();
   }
 
-  // Opens the pack of block index `base`, global cell `cell0` in lane 0; `only`: the one run its
-  // line meets.
-  void start_pack(Index base, bool shared, const CoveredRun* only,
-                  const std::array<int, 3>& cell0) {
-    const bool translating =
-        only && particles_[only->particle].angular_velocity == std::array<double, 3>{0, 0, 0};
+  // Appends a pack of block index `base` with `fields` lines of zero inputs, no owner, no shares
+  // and no lanes yet.
+  CoveredPack& new_pack(Index base, bool shared, int fields) {
     CoveredPack& pack = packs_.emplace_back();  // in place: a 64-byte copy stalled on its stores
     pack.base = base;
     pack.input = static_cast<Index>(input_.size());
@@ -419,42 +431,17 @@ class ImmersedBoundary {
     pack.shared = shared;
     pack.owner = -1;
     pack.segment = static_cast<int>(segment_particle_.size());
-    pack.translating = translating;
     pack.arm0 = {0, 0, 0};
-    pack_geometry_.push_back({cell0, 0u, {0, 0, 0}});
-    // u_s = v + omega x arm is v exactly where omega = 0: a translating owner needs B alone.
-    const int fields = shared ? fields_shared : (translating ? 1 : fields_single);
     input_.resize(input_.size() + fields * W, T(0));
-    lane_shares_.clear();
-    pack_run_ = only;
-    run_lanes_ = 0;
-  }
-
-  // A cell of the open pack's one run: its B (eps with LES) and, for a spinning particle, u_s.
-  void add_run_cell(const CoveredRun& run, int gx, int lane, const double* rim) {
-    ++covered_cells_;
-    CoveredPack& pack = packs_.back();
-    T* in = input_.data() + pack.input + lane;
-    const double eps = run.fraction(gx, rim);
-    in[0] = T(eps == 1.0 ? full_input_ : solid_input(eps));
-    pack_geometry_.back().covered |= 1u << lane;
-    pack_geometry_.back().centre = run.centre;
-    const std::array<double, 3> arm = run.arm(gx);
-    if (run_lanes_++ == 0) {  // the lever arm of lane 0, as the shares' path computes it
-      run_arm0_ = arm;
-      run_arm0_[0] -= lane;
-    }
-    if (pack.translating) return;
-    const std::array<double, 3> us = surface_velocity(particles_[run.particle], arm);
-    for (int d = 0; d < D; ++d) in[(1 + d) * W] = T(us[d]);
+    pack_share_end_.push_back(pack_shares_.size());
+    return pack;
   }
 
   // Writes B (eps with LES) and the share moments of a covered cell of total fraction
-  // `fraction` into its lane of the open pack.
+  // `fraction` into its lane of the open shared pack.
   void add_covered_cell(double fraction, const CellShare* shares, int count, int lane) {
     ++covered_cells_;
-    CoveredPack& pack = packs_.back();
-    T* in = input_.data() + pack.input + lane;
+    T* in = input_.data() + packs_.back().input + lane;
     ShareMoments m;
     for (int s = 0; s < count; ++s) {
       const CellShare& share = shares[s];
@@ -470,55 +457,15 @@ class ImmersedBoundary {
       ls.share.velocity = us;
       ls.share.arm = share.arm;
     }
-    pack_geometry_.back().covered |= 1u << lane;
     in[0] = T(solid_input(fraction));
-    m.write(in, pack.shared);
+    m.write(in, true);
   }
 
-  // Classifies the open pack: one owner (a single load segment summed in SIMD), or a segment
-  // per particle in order of appearance with its shares listed.
-  void finish_pack() {
-    if (packs_.empty()) return;
-    CoveredPack& pack = packs_.back();
-    if (pack_run_) {
-      if (run_lanes_ > 0) {  // the run's particle owns the pack
-        pack.owner = pack_run_->particle;
-        pack.arm0 = run_arm0_;
-        segment_particle_.push_back(pack.owner);
-      } else if (pack.translating) {  // no covered lane: a pack of fluid cells, m1 = 0
-        pack.translating = false;
-        input_.resize(pack.input + fields_single * W, T(0));
-      }
-      pack_share_end_.push_back(pack_shares_.size());
-      pack_run_ = nullptr;
-      return;
-    }
-    if (!pack.shared && !lane_shares_.empty()) {
-      const LaneShare& first = lane_shares_.front();
-      std::array<double, 3> arm0 = first.share.arm;
-      arm0[0] -= first.lane;
-      bool one_owner = true;
-      for (const LaneShare& ls : lane_shares_) {
-        const double dx = ls.share.arm[0] - (arm0[0] + ls.lane);
-        one_owner = one_owner && ls.particle == first.particle && std::fabs(dx) < 0.5 &&
-                    std::fabs(ls.share.arm[1] - arm0[1]) < 0.5 &&
-                    std::fabs(ls.share.arm[2] - arm0[2]) < 0.5;
-      }
-      if (one_owner) {
-        pack.owner = first.particle;
-        pack.arm0 = arm0;
-        // u_s = v + omega x arm is v exactly where omega = 0: m1 need not be stored (this last
-        // pack's inputs end the array).
-        pack.translating =
-            particles_[first.particle].angular_velocity == std::array<double, 3>{0, 0, 0};
-        if (pack.translating) input_.resize(pack.input + W);
-        segment_particle_.push_back(first.particle);
-        pack_share_end_.push_back(pack_shares_.size());
-        return;
-      }
-    }
+  // The shares of the open shared pack, with a load segment per particle in order of appearance.
+  void list_shares() {
+    const int first_segment = packs_.back().segment;
     for (const LaneShare& ls : lane_shares_) {
-      int segment = pack.segment;
+      int segment = first_segment;
       while (segment < static_cast<int>(segment_particle_.size()) &&
              segment_particle_[segment] != ls.particle)
         ++segment;
@@ -527,7 +474,7 @@ class ImmersedBoundary {
       pack_shares_.push_back(ls.share);
       pack_shares_.back().segment = segment;
     }
-    pack_share_end_.push_back(pack_shares_.size());
+    pack_share_end_.back() = pack_shares_.size();
   }
 
   // For each particle, the index in the last mapping's list of the same id (kept_) if it keeps
@@ -628,7 +575,7 @@ class ImmersedBoundary {
           prefetch_sources(view.data + view.packs[k + prefetch_distance].base, pull_line);
         if (view.packs[k].shared)
           update_pack<F, Wt, true, false>(k, view, pull, write, p, rates);
-        else if (view.packs[k].translating)
+        else if (view.packs[k].owner >= 0)
           update_pack<F, Wt, false, true>(k, view, pull, write, p, rates);
         else
           update_pack<F, Wt, false, false>(k, view, pull, write, p, rates);
@@ -652,7 +599,7 @@ class ImmersedBoundary {
     for (int q = 0; q < L::Q; ++q) __builtin_prefetch(src + pull_line[q]);
   }
 
-  template <class F, Weighting Wt, bool Shared, bool Translating>
+  template <class F, Weighting Wt, bool Shared, bool Owned>
   LBM_INLINE void update_pack(Index k, const SweepView& view, const Index* pull, const Index* write,
                               const Relaxation<T>& p, const cell::Rates<T>& rates) {
     constexpr int Q = L::Q;
@@ -663,9 +610,16 @@ class ImmersedBoundary {
     const T* in = view.input + pack.input;
     const V solid = simd::load<V>(in);
     SolidMoments<V> m;
-    for (int d = 0; d < D; ++d)
-      m.m1[d] = Translating ? T(view.particles[pack.owner].velocity[d]) + V{}
-                            : simd::load<V>(in + (1 + d) * W);
+    if constexpr (Owned) {  // u_s = v + omega x (arm0 + lane e_x): slope omega x e_x per lane
+      const Particle& owner = view.particles[pack.owner];
+      const std::array<double, 3> at_lane0 = surface_velocity(owner, pack.arm0);
+      const std::array<double, 3> slope{0.0, owner.angular_velocity[2], -owner.angular_velocity[1]};
+      V lane{};
+      for (int l = 0; l < W; ++l) lane[l] = T(l);
+      for (int d = 0; d < D; ++d) m.m1[d] = T(at_lane0[d]) + T(slope[d]) * lane;
+    } else {
+      for (int d = 0; d < D; ++d) m.m1[d] = simd::load<V>(in + (1 + d) * W);
+    }
     if constexpr (Shared)
       for (int c = 0; c < m2_count; ++c)
         m.covariance[m2_component[c]] = simd::load<V>(in + (1 + D + c) * W);
@@ -851,7 +805,6 @@ class ImmersedBoundary {
   std::vector<Index> previous_index_;  // those of the previous mapping
   std::size_t covered_cells_ = 0;
   std::vector<CoveredPack> packs_;
-  std::vector<PackGeometry> pack_geometry_;  // per pack
   int mapped_particles_ = 0;
   bool refreshed_only_ = false;
   // What the packs were built for (scene_unchanged).
@@ -862,13 +815,10 @@ class ImmersedBoundary {
     long solid_version = 0;
     T tau = 0;
     bool les = false;
-    std::vector<bool> spinning;  // per particle
+    std::size_t particles = 0;
   } scene_;
   std::vector<T> input_;  // per pack: fields_single or fields_shared lines of W values
-  std::vector<LaneShare> lane_shares_;       // of the pack being mapped
-  const CoveredRun* pack_run_ = nullptr;     // the one run the open pack's line meets, if so
-  int run_lanes_ = 0;                        // the open pack's lanes that run covers
-  std::array<double, 3> run_arm0_{};         // and their lever arm at lane 0
+  std::vector<LaneShare> lane_shares_;       // of the shared pack being mapped
   double full_input_ = 0;                    // solid_input(1)
   std::vector<PackShare> pack_shares_;       // of the packs without owner, in pack order
   std::vector<std::size_t> pack_share_end_;  // shares of pack k end at pack_share_end_[k]
