@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -23,6 +24,7 @@
 #include "lbm/coupled_fluid.hpp"
 #include "lbm/io/vtk_writer.hpp"
 #include "lbm/mpi/decomposition.hpp"
+#include "lbm/solver.hpp"
 #include "lbm/units.hpp"
 #include "memory.h"
 #include "modify.h"
@@ -38,6 +40,13 @@ namespace {
 
 constexpr int kHydroValues = 6;  // force x y z, torque x y z
 constexpr double kMaxMach = 0.3;
+// The explicit IMB coupling diverges for grains lighter than the fluid (the added-mass
+// instability): in bench/stability a colliding disc pair failed at rho_p/rho_f 0.85-0.95,
+// depending on tau, and was stable from 1 (BENCHMARKS.md, "Stability envelope").
+constexpr double kMinDensityRatio = 1.0;
+// Source pressures above this fraction of rho c_s^2 leave the weakly compressible regime: the
+// pressure-driven flow is off by about that fraction (bench/stability, injection sweep).
+constexpr double kMaxSourceDensityDeviation = 0.1;
 constexpr double kMaxTau = 1000.0;           // beyond it BGK/TRT no longer relax meaningfully
 constexpr long kMaxCellsPerAxis = 1L << 30;  // lattice indices are int per axis
 const char* const kFaceNames[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
@@ -438,6 +447,7 @@ void FixLbImb::print_setup_table() {
 
 void FixLbImb::setup(int) {
   check_run_state();
+  check_grain_density();
   const std::array<double, 3> force = body_force();
   if (force != body_force_lattice_) {
     body_force_lattice_ = force;
@@ -561,6 +571,34 @@ void FixLbImb::check_run_state() {
 // ---------------------------------------------------------------------------------------------
 // Time stepping
 
+// The lightest grain of the group against kMinDensityRatio, a warning (grains inserted during a
+// run are checked at the next run's setup). 2D: the mass per thickness over pi r^2.
+void FixLbImb::check_grain_density() {
+  struct {
+    double ratio;
+    int tag;
+  } lightest{std::numeric_limits<double>::max(), 0}, all;
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double r = atom->radius[i];
+    const double volume =
+        domain->dimension == 2 ? pi * r * r * s_.thickness : 4.0 / 3.0 * pi * r * r * r;
+    const double ratio = atom->rmass[i] / (s_.rho * volume);
+    if (ratio < lightest.ratio) lightest = {ratio, int(atom->tag[i])};
+  }
+  MPI_Allreduce(&lightest, &all, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  if (all.ratio >= kMinDensityRatio || comm->me != 0) return;
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "Fix lb/imb: grain %d has rho_p/rho_f = %.4g, below %g: the explicit IMB coupling "
+                "is unstable for grains lighter than the fluid (added-mass instability; "
+                "doc/fix_lb_imb.txt): expect a blow-up or unphysical grain motion; make the "
+                "grains at least as dense as rho = %g",
+                all.tag, all.ratio, kMinDensityRatio, s_.rho);
+  error->warning(FLERR, msg);
+}
+
 void FixLbImb::post_force(int) {
   if (update->ntimestep % substeps_ == 0) lattice_step();
   double t = MPI_Wtime();
@@ -681,6 +719,33 @@ void FixLbImb::check_fluid() {
         mach, kMaxMach, lb_steps_, update->ntimestep);
     error->all(FLERR, msg);
   }
+  check_source_pressures();
+}
+
+// Each source's mean pressure against rho c_s^2: one warning per source and run above
+// kMaxSourceDensityDeviation (the guard stops the run at its density limit).
+void FixLbImb::check_source_pressures() {
+  for (std::size_t k = 0; k < source_warned_.size(); ++k) {
+    const double deviation = fluid_->source_mean_density(int(k)) - 1.0;
+    if (std::fabs(deviation) <= kMaxSourceDensityDeviation || source_warned_[k]) continue;
+    source_warned_[k] = true;
+    if (comm->me != 0) continue;
+    char msg[640];
+    std::snprintf(msg, sizeof msg,
+                  "Fix lb/imb: source %zu (region %s) mean pressure %.4g = %.3g rho c_s^2 (rho "
+                  "c_s^2 = %.4g) at LB step %ld exceeds %g rho c_s^2: the weakly compressible "
+                  "fluid's pressures and flow are off by about that fraction; lower the injection "
+                  "rate or pressure, or reduce dt_lb (rho c_s^2 grows as 1/dt_lb^2)",
+                  k, s_.sources[k].region.c_str(),
+                  units_->pressure_of_lattice_density(1.0 + deviation), deviation, rho_cs2(),
+                  lb_steps_, kMaxSourceDensityDeviation);
+    error->warning(FLERR, msg);
+  }
+}
+
+// rho c_s^2 in the run's pressure units: a pressure p changes the lattice density by p / rho c_s^2.
+double FixLbImb::rho_cs2() const {
+  return units_->pressure_of_lattice_density(2.0);
 }
 
 void FixLbImb::add_held_forces() {
@@ -736,8 +801,37 @@ void FixLbImb::build_sources() {
     }
     sources.push_back(std::move(out));
   }
+  check_source_settings();
   fluid_->set_sources(std::move(sources));
   update_source_values();
+}
+
+// A held pressure at or beyond the guard's density limit stops every run: an error; above
+// kMaxSourceDensityDeviation a warning. Resets the per-run warnings of check_source_pressures.
+void FixLbImb::check_source_settings() {
+  source_warned_.assign(s_.sources.size(), false);
+  const double guard_limit = lbm::FluidConfig{}.guard_max_density_change;
+  for (std::size_t k = 0; k < s_.sources.size(); ++k) {
+    const Source& src = s_.sources[k];
+    if (!src.pressure) continue;
+    const double deviation = std::fabs(src.value) / rho_cs2();
+    if (deviation <= kMaxSourceDensityDeviation) continue;
+    char msg[640];
+    std::snprintf(msg, sizeof msg,
+                  "Fix lb/imb: source %zu (region %s) pressure %g = %.3g rho c_s^2 (rho c_s^2 = "
+                  "%.4g = rho dx^2 / (3 dt_lb^2)) %s %g rho c_s^2%s; lower the pressure or reduce "
+                  "dt_lb",
+                  k, src.region.c_str(), src.value, deviation, rho_cs2(),
+                  deviation >= guard_limit ? "reaches the guard's density limit" : "exceeds",
+                  deviation >= guard_limit ? guard_limit : kMaxSourceDensityDeviation,
+                  deviation >= guard_limit
+                      ? ": the guard would stop the run"
+                      : ": the weakly compressible fluid's pressures and flow are off by about "
+                        "that fraction");
+    if (deviation >= guard_limit) error->all(FLERR, msg);
+    if (comm->me == 0) error->warning(FLERR, msg);
+    source_warned_[k] = true;  // check_source_pressures would repeat it
+  }
 }
 
 // Source values of the current time: pressures follow their ramps; a volume rate q [m^3/s]

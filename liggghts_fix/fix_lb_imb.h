@@ -106,6 +106,10 @@ class FixLbImb : public Fix {
   void lattice_step();
   void map_grains();
   void check_fluid();
+  void check_grain_density();
+  void check_source_settings();
+  void check_source_pressures();
+  double rho_cs2() const;
   void add_held_forces();
   void build_sources();
   void update_source_values();
@@ -133,8 +137,9 @@ class FixLbImb : public Fix {
   std::array<double, 3> body_force_lattice_{0, 0, 0};
   double created_boxlo_[3] = {0, 0, 0};  // the box the lattice was made for
   double created_prd_[3] = {0, 0, 0};
-  long checked_step_ = -1;  // LB step of the last guard check
-  struct Times {            // wall seconds of this run by part (the fluid times its step itself)
+  long checked_step_ = -1;           // LB step of the last guard check
+  std::vector<bool> source_warned_;  // per source: pressure warning given in this run
+  struct Times {  // wall seconds of this run by part (the fluid times its step itself)
     double mapping = 0, exchange = 0, guard = 0, output = 0;
   } times_;
   double run_start_ = 0;

@@ -193,9 +193,13 @@ void PairBpmContact::init_style() {
 
 // Critical time step of a chain of the lightest particles on the stiffest spring,
 // dt_c = sqrt(m_min / k_max) (the stability limit 2/omega_max of velocity Verlet with
-// omega_max^2 = 4 k / m). Hertz contacts use their tangent stiffness 3/2 K_n sqrt(delta) at an
-// overlap of 5% of the smallest radius.
+// omega_max^2 = 4 k / m; O'Sullivan and Bray 2004). Hertz contacts use their tangent stiffness
+// 3/2 K_n sqrt(delta) at an overlap of 5% of the smallest radius. A packing has faster modes
+// than the chain: the bonded 2D sample of bench/stability conserved energy up to 0.85 dt_c and
+// blew up from 0.9 dt_c (BENCHMARKS.md, "Stability envelope"), so above kSafeFraction dt_c the
+// run is warned; above dt_c it stops.
 void PairBpmContact::check_timestep() {
+  constexpr double kSafeFraction = 0.8;
   double local[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
   for (int i = 0; i < atom->nlocal; ++i) {
     local[0] = std::min(local[0], atom->rmass[i]);
@@ -228,6 +232,15 @@ void PairBpmContact::check_timestep() {
              "Pair bpm/contact: time step %g exceeds the critical time step %g; reduce timestep",
              update->dt, dt_crit);
     error->all(FLERR, msg);
+  }
+  if (update->dt > kSafeFraction * dt_crit && comm->me == 0) {
+    char msg[320];
+    snprintf(msg, sizeof msg,
+             "Pair bpm/contact: time step %g is %.3g of the critical time step %g, above %g: a "
+             "bonded packing's fastest modes can be unstable there (one blew up from 0.9); "
+             "reduce timestep to at most %g",
+             update->dt, update->dt / dt_crit, dt_crit, kSafeFraction, kSafeFraction * dt_crit);
+    error->warning(FLERR, msg);
   }
 }
 

@@ -55,5 +55,23 @@ TEST(BpmInput, ClearErrors) {
             std::string::npos);
   bplbm_test::Vars model = vars;
   model[0].second = "hooke";
-  EXPECT_NE(log_of("model", model).find("contact = hooke is not one of linear, hertz"), std::string::npos);
+  EXPECT_NE(log_of("model", model).find("contact = hooke is not one of linear, hertz"),
+            std::string::npos);
+}
+
+// A time step between 0.8 and 1 of the critical one runs, with a warning naming the fraction (a
+// bonded packing blew up from 0.9 dt_c in bench/stability).
+TEST(BpmInput, WarnsNearTheCriticalTimeStep) {
+  // sqrt(m/k) with m = 2500 4/3 pi (1 mm)^3 and k = kn = 8.5e6: 1.110e-6 s, the script's 1e-6 s
+  // time step is 0.901 of it
+  const bplbm_test::Vars vars = {{"contact", "linear"}, {"kn", "8.5e6"},    {"bond_fn", "1.0"},
+                                 {"bond_fs", "1.0"},    {"create", "none"}, {"x2", "0.002"},
+                                 {"v1x", "0.0"},        {"v1y", "0.0"},     {"n1", "1"},
+                                 {"v2x", "0.0"},        {"v2y", "0.0"},     {"n2", "1"}};
+  const auto run = bplbm_test::run_bplbm("near_critical", kInputs + "/two_particle.in", vars);
+  EXPECT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+  EXPECT_NE(run.text.find("WARNING: Pair bpm/contact: time step 1e-06 is 0.901 of the critical "
+                          "time step 1.10995e-06, above 0.8"),
+            std::string::npos)
+      << bplbm_test::tail(run.text);
 }

@@ -38,7 +38,8 @@ set(bad_cases
   "vtk_not_a_directory|cannot use VTK output directory 'notadir': not a directory"
   "checkpoint_unwritable|checkpoint failed: cannot create"
   "coincident_grains|are 0 apart, at the same position"
-  "grain_through_wall|is outside the lattice [0, 0.002] by more than half a cell")
+  "grain_through_wall|is outside the lattice [0, 0.002] by more than half a cell"
+  "source_pressure_too_high|pressure 2 = 0.6 rho c_s^2 (rho c_s^2 = 3.333 = rho dx^2 / (3 dt_lb^2)) reaches the guard's density limit 0.5")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)
@@ -51,6 +52,30 @@ foreach(entry ${bad_cases})
                      ${CMAKE_CURRENT_SOURCE_DIR}/bad/${case}.in "${message}"
                      -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad)
     set_tests_properties(fix_lb_imb_error_${case}_np${np} PROPERTIES LABELS unit TIMEOUT 150
+                         PROCESSORS ${np})
+  endforeach()
+endforeach()
+
+# Set-up and run-time warnings at the edges of the stability envelope (bench/stability,
+# BENCHMARKS.md): the run goes on and the warning, naming the value and the limit, appears once
+# on 1 and 2 ranks (name|script variables|message).
+set(warning_cases
+  "light_grain||Fix lb/imb: grain 1 has rho_p/rho_f = 0.5, below 1"
+  "source_pressure_high||Fix lb/imb: source 0 (region hole) pressure 0.5 = 0.15 rho c_s^2 (rho c_s^2 = 3.333 = rho dx^2 / (3 dt_lb^2)) exceeds 0.1"
+  "source_rate_high|-var q 2.0e-5 -var steps 20|Fix lb/imb: source 0 (region hole) mean pressure 0.3473 = 0.104 rho c_s^2 (rho c_s^2 = 3.333) at LB step 4 exceeds 0.1")
+foreach(entry ${warning_cases})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 case)
+  list(GET parts 1 variables)
+  list(GET parts 2 message)
+  separate_arguments(variables)
+  foreach(np 1 2)
+    add_test(NAME fix_lb_imb_warning_${case}_np${np}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_warning.sh --np ${np}
+                     --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/warn/${case}.in "${message}"
+                     -var dir ${CMAKE_CURRENT_SOURCE_DIR}/warn ${variables})
+    set_tests_properties(fix_lb_imb_warning_${case}_np${np} PROPERTIES LABELS unit TIMEOUT 150
                          PROCESSORS ${np})
   endforeach()
 endforeach()
