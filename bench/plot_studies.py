@@ -3,6 +3,8 @@
 
   plot_studies.py accuracy_vs_time DIR   DIR/accuracy_vs_time.csv -> accuracy_vs_time.png, .md
   plot_studies.py stability DIR          DIR/stability.csv, stability_runs.csv -> stability.png, .md
+  plot_studies.py stability_coupled DIR  DIR/stability_{density_ratio,dem_timestep,injection_rate}.csv
+                                         (bench/stability.py) -> a .png and a .md per sweep
 
 Needs python3-matplotlib (scripts/install_deps.sh).
 """
@@ -151,7 +153,136 @@ def stability(out):
     print(f"plot_studies: {out}/stability.png, {out}/stability.md")
 
 
+OUTCOME_MARKERS = {"stable": ("o", "tab:green"), "guard": ("x", "tab:red"),
+                   "unphysical": ("^", "tab:orange"), "drift": ("^", "tab:orange"),
+                   "blew up": ("x", "tab:red"), "rejected": ("s", "tab:purple"),
+                   "compressible": ("^", "tab:orange")}
+
+
+def scatter_outcomes(ax, rows, x_key, y_key):
+    for outcome, (marker, color) in OUTCOME_MARKERS.items():
+        points = [r for r in rows if r["outcome"] == outcome]
+        if points:
+            ax.scatter([float(r[x_key]) for r in points], [float(r[y_key]) for r in points],
+                       marker=marker, color=color, s=28, label=outcome)
+
+
+def save_figure(fig, path):
+    fig.tight_layout()
+    write_whole(path, lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
+    plt.close(fig)
+
+
+def short_limit(row):
+    """A table cell: 'ok', or the limit the run crossed."""
+    return "ok" if row["outcome"] == "stable" else (row["limit_crossed"] or row["outcome"])
+
+
+def stability_density_ratio(out):
+    rows = read(f"{out}/stability_density_ratio.csv")
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.4))
+    for ax, mode in zip(axes, ("settle", "collide")):
+        points = [r for r in rows if r["mode"] == mode and r["tau"] == "0.7"]
+        scatter_outcomes(ax, points, "ratio", "target_mach")
+        ax.set_title(f"{mode} pair, tau 0.7, {points[0]['lb_steps']} LB steps")
+        ax.set_ylabel("target grain speed, lattice Mach")
+    taus = [r for r in rows if r["tau"] != "0.7"]
+    scatter_outcomes(axes[2], taus, "ratio", "tau")
+    axes[2].set_yscale("log")
+    axes[2].set_ylabel("tau")
+    axes[2].set_title("collide pair, target Ma 0.1")
+    for ax in axes:
+        ax.set_xscale("log")
+        ax.axvline(1.0, color="grey", linewidth=0.8, linestyle=":")
+        ax.set_xlabel("rho_p / rho_f")
+        ax.grid(True, which="both", linewidth=0.3)
+    axes[0].legend(fontsize=7)
+    save_figure(fig, f"{out}/stability_density_ratio.png")
+    ratios = sorted({float(r["ratio"]) for r in rows})
+    md = ["| pair | tau | target Ma | " + " | ".join(f"{x:g}" for x in ratios) + " |",
+          "|---|---|---|" + "---|" * len(ratios)]
+    by = {(r["mode"], r["tau"], r["target_mach"], float(r["ratio"])): r for r in rows}
+    for key in dict.fromkeys((r["mode"], r["tau"], r["target_mach"]) for r in rows):
+        cells = [short_limit(by[key + (x,)]) if key + (x,) in by else "" for x in ratios]
+        md.append(f"| {key[0]} | {key[1]} | {key[2]} | " + " | ".join(cells) + " |")
+    light = [r for r in rows if float(r["ratio"]) < 1]
+    warned = [r for r in rows if "rho_p/rho_f" in r["warnings"]]
+    md.append(f"\nSet-up warning of fix lb/imb (rho_p/rho_f below 1): {len(warned)} runs; "
+              f"runs below 1: {len(light)}.")
+    write_text(f"{out}/stability_density_ratio.md", "\n".join(md) + "\n")
+
+
+def stability_dem_timestep(out):
+    rows = [r for r in read(f"{out}/stability_dem_timestep.csv")]
+    ran = [r for r in rows if r["outcome"] != "rejected"]
+    fig, ax = plt.subplots(figsize=(7, 4.4))
+    for key, style, label in (("energy_drift", "o-", "|mean energy drift|"),
+                              ("energy_fluctuation", "s--", "largest |E/E0 - 1|")):
+        ax.semilogy([float(r["fraction"]) for r in ran],
+                    [max(abs(float(r[key])), 1e-7) for r in ran], style, markersize=4, label=label)
+    for r in rows:
+        if r["outcome"] in ("blew up", "rejected"):
+            ax.axvline(float(r["fraction"]), color=OUTCOME_MARKERS[r["outcome"]][1],
+                       linewidth=0.8, linestyle=":")
+    ax.axvline(0.8, color="black", linewidth=1.0, label="pair bpm/contact warns above 0.8")
+    ax.set_xlabel("DEM time step / sqrt(m_min / k_max)")
+    ax.set_ylabel("energy error over the run")
+    ax.set_title("free bonded 2D sample (600 grains); red: blew up, purple: rejected")
+    ax.grid(True, which="both", linewidth=0.3)
+    ax.legend(fontsize=7)
+    save_figure(fig, f"{out}/stability_dem_timestep.png")
+    md = ["| dt / dt_crit | steps | outcome | energy drift | largest abs(E/E0 - 1) | bonds broken | "
+          "limit crossed | warning |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        warned = "yes" if "of the critical time step" in r["warnings"] else ""
+        md.append(f"| {r['fraction']} | {r['steps']} | {r['outcome']} | {r['energy_drift']} | "
+                  f"{r['energy_fluctuation']} | {r['bonds_broken']} | {r['limit_crossed']} | "
+                  f"{warned} |")
+    write_text(f"{out}/stability_dem_timestep.md", "\n".join(md) + "\n")
+
+
+def stability_injection_rate(out):
+    rows = read(f"{out}/stability_injection_rate.csv")
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
+    rates = [r for r in rows if r["kind"] == "rate"]
+    ramps = [r for r in rows if r["kind"] == "ramp"]
+    scatter_outcomes(axes[0], rates, "q", "peak_density_deviation")
+    axes[0].set_xlabel("injection rate q [m^2/s]")
+    axes[0].set_title("source rate q, 0.01 s of injection")
+    scatter_outcomes(axes[1], ramps, "pressure_rate", "peak_density_deviation")
+    axes[1].set_xlabel("pressure ramp rate p_ramp / t_ramp [Pa/s]")
+    axes[1].set_title("source pressure p_ramp reached over t_ramp")
+    for ax in axes:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.axhline(0.1, color="grey", linewidth=0.8, linestyle=":")
+        ax.set_ylabel("peak borehole pressure / (rho c_s^2)")
+        ax.grid(True, which="both", linewidth=0.3)
+        ax.legend(fontsize=7)
+    save_figure(fig, f"{out}/stability_injection_rate.png")
+    md = ["| source | outcome | peak p [Pa] | peak p / rho c_s^2 | bonds broken | limit crossed | "
+          "warning |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        source = f"rate {r['q']}" if r["kind"] == "rate" else f"pressure {r['p_ramp']} over {r['t_ramp']} s"
+        warned = "yes" if "rho c_s^2" in r["warnings"] else ""
+        md.append(f"| {source} | {r['outcome']} | {r['peak_pressure']} | "
+                  f"{r['peak_density_deviation']} | {r['bonds_broken']} | {r['limit_crossed']} | "
+                  f"{warned} |")
+    write_text(f"{out}/stability_injection_rate.md", "\n".join(md) + "\n")
+
+
+def stability_coupled(out):
+    for name, plot in (("density_ratio", stability_density_ratio),
+                       ("dem_timestep", stability_dem_timestep),
+                       ("injection_rate", stability_injection_rate)):
+        if os.path.exists(f"{out}/stability_{name}.csv"):
+            plot(out)
+            print(f"plot_studies: {out}/stability_{name}.png, {out}/stability_{name}.md")
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 3 or sys.argv[1] not in ("accuracy_vs_time", "stability"):
+    STUDIES = {"accuracy_vs_time": accuracy, "stability": stability,
+               "stability_coupled": stability_coupled}
+    if len(sys.argv) != 3 or sys.argv[1] not in STUDIES:
         sys.exit(__doc__)
-    {"accuracy_vs_time": accuracy, "stability": stability}[sys.argv[1]](sys.argv[2])
+    STUDIES[sys.argv[1]](sys.argv[2])

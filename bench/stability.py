@@ -257,7 +257,7 @@ def injection_rate(args, work):
         broken = log[-1][4] + log[-1][5] if log else float("nan")
         error = error_of(screen)
         if error:
-            outcome, bad = "guard", limit_of(error)
+            outcome, bad = "guard" if log else "rejected", limit_of(error)
         elif deviation > DENSITY_DEVIATION:
             outcome, bad = "compressible", f"p/(rho c_s^2) {deviation:.3g} > {DENSITY_DEVIATION}"
         else:
