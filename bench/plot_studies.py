@@ -189,10 +189,15 @@ def stability_density_ratio(out):
     taus = [r for r in rows if r["tau"] != "0.7"]
     scatter_outcomes(axes[2], taus, "ratio", "tau")
     axes[2].set_yscale("log")
+    tau_values = sorted({float(r["tau"]) for r in taus})
+    axes[2].set_yticks(tau_values)
+    axes[2].set_yticklabels([f"{t:g}" for t in tau_values])
+    axes[2].minorticks_off()
     axes[2].set_ylabel("tau")
     axes[2].set_title("collide pair, target Ma 0.1")
     for ax in axes:
-        ax.set_xscale("log")
+        if ax is not axes[2]:
+            ax.set_xscale("log")
         ax.axvline(1.0, color="grey", linewidth=0.8, linestyle=":")
         ax.set_xlabel("rho_p / rho_f")
         ax.grid(True, which="both", linewidth=0.3)
@@ -249,14 +254,17 @@ def stability_injection_rate(out):
     scatter_outcomes(axes[0], rates, "q", "peak_density_deviation")
     axes[0].set_xlabel("injection rate q [m^2/s]")
     axes[0].set_title("source rate q, 0.01 s of injection")
-    scatter_outcomes(axes[1], ramps, "pressure_rate", "peak_density_deviation")
+    for r in ramps:
+        r["target_deviation"] = float(r["p_ramp"]) / float(r["rho_cs2"])
+    scatter_outcomes(axes[1], ramps, "pressure_rate", "target_deviation")
     axes[1].set_xlabel("pressure ramp rate p_ramp / t_ramp [Pa/s]")
+    axes[1].set_ylabel("held pressure p_ramp / (rho c_s^2)")
     axes[1].set_title("source pressure p_ramp reached over t_ramp")
+    axes[0].set_ylabel("peak borehole pressure / (rho c_s^2)")
     for ax in axes:
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.axhline(0.1, color="grey", linewidth=0.8, linestyle=":")
-        ax.set_ylabel("peak borehole pressure / (rho c_s^2)")
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=7)
     save_figure(fig, f"{out}/stability_injection_rate.png")

@@ -195,7 +195,7 @@ void PairBpmContact::init_style() {
 // dt_c = sqrt(m_min / k_max) (the stability limit 2/omega_max of velocity Verlet with
 // omega_max^2 = 4 k / m; O'Sullivan and Bray 2004). Hertz contacts use their tangent stiffness
 // 3/2 K_n sqrt(delta) at an overlap of 5% of the smallest radius. A packing has faster modes
-// than the chain: the bonded 2D sample of bench/stability conserved energy up to 0.85 dt_c and
+// than the chain: the bonded 2D sample of bench/stability conserved energy up to 0.89 dt_c and
 // blew up from 0.9 dt_c (BENCHMARKS.md, "Stability envelope"), so above kSafeFraction dt_c the
 // run is warned; above dt_c it stops.
 void PairBpmContact::check_timestep() {
