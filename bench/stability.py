@@ -30,6 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INPUTS = os.path.join(ROOT, "bench", "stability")
 HYDROFRAC = os.path.join(ROOT, "examples", "hydraulic_fracture")
 COLLIDE_GROWTH = 1.05   # a launched pair has no energy source: a grain faster than 1.05 U is unphysical
+REST_FACTOR = 5.0       # see density_ratio: a launched pair that does not come to rest
 SETTLE_RUNAWAY = 3.0    # a settling grain faster than 3x its estimated terminal speed runs away
 ENERGY_DRIFT = 0.05     # a free elastic packing: a mean energy drifting by more is not conserved
 ENERGY_BLOWUP = 10.0    # E > 10 E0: the integration blew up
@@ -144,6 +145,20 @@ def density_ratio(args, work):
         print(f"density_ratio {mode:7s} rho_p/rho_f {ratio:5g} Ma {ma:4g} tau {tau:5g}: "
               f"{outcome}{(' (' + (limit or growth) + ')') if outcome != 'stable' else ''}",
               flush=True)
+    # A launched pair comes to rest: one still moving at the end, faster than REST_FACTOR times the
+    # pair of rho_p/rho_f = 1 at the same tau and speed, oscillates (energy from the coupling).
+    rest = {(r["tau"], r["target_mach"]): float(r["final_speed_over_U"]) for r in rows
+            if r["mode"] == "collide" and r["ratio"] == 1.0 and r["outcome"] == "stable"}
+    for r in rows:
+        reference = rest.get((r["tau"], r["target_mach"]))
+        final = float(r["final_speed_over_U"])
+        if r["mode"] == "collide" and r["outcome"] == "stable" and reference is not None and \
+                final > REST_FACTOR * reference and final > 1e-3:
+            r["outcome"] = "unphysical"
+            r["limit_crossed"] = r["message"] = \
+                f"not at rest: {final:.3g} U at the end, {final / reference:.3g}x the rho_p/rho_f 1 pair"
+            print(f"density_ratio collide rho_p/rho_f {r['ratio']:5g} Ma {r['target_mach']:4g} "
+                  f"tau {r['tau']:5g}: unphysical ({r['limit_crossed']})", flush=True)
     # At target speeds up to Ma 0.1 the imposed speed itself cannot trip the fluid's Mach guard:
     # a failure there is the coupling's.
     slow = [r for r in rows if r["target_mach"] <= 0.1]
