@@ -3,8 +3,9 @@
 
   plot_studies.py accuracy_vs_time DIR   DIR/accuracy_vs_time.csv -> accuracy_vs_time.png, .md
   plot_studies.py stability DIR          DIR/stability.csv, stability_runs.csv -> stability.png, .md
-  plot_studies.py stability_coupled DIR  DIR/stability_{density_ratio,dem_timestep,injection_rate}.csv
-                                         (bench/stability.py) -> a .png and a .md per sweep
+  plot_studies.py stability_coupled DIR  DIR/stability_SWEEP.csv of bench/stability.py (SWEEP:
+                                         density_ratio, dem_timestep, injection_rate) -> a .png
+                                         and a .md per sweep
 
 Needs python3-matplotlib (scripts/install_deps.sh).
 """
@@ -236,8 +237,8 @@ def stability_dem_timestep(out):
     ax.grid(True, which="both", linewidth=0.3)
     ax.legend(fontsize=7)
     save_figure(fig, f"{out}/stability_dem_timestep.png")
-    md = ["| dt / dt_crit | steps | outcome | energy drift | largest abs(E/E0 - 1) | bonds broken | "
-          "limit crossed | warning |", "|---|---|---|---|---|---|---|---|"]
+    md = ["| dt / dt_crit | steps | outcome | energy drift | largest abs(E/E0 - 1) "
+          "| bonds broken | limit crossed | warning |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         warned = "yes" if "of the critical time step" in r["warnings"] else ""
         md.append(f"| {r['fraction']} | {r['steps']} | {r['outcome']} | {r['energy_drift']} | "
@@ -271,7 +272,8 @@ def stability_injection_rate(out):
     md = ["| source | outcome | peak p [Pa] | peak p / rho c_s^2 | bonds broken | limit crossed | "
           "warning |", "|---|---|---|---|---|---|---|"]
     for r in rows:
-        source = f"rate {r['q']}" if r["kind"] == "rate" else f"pressure {r['p_ramp']} over {r['t_ramp']} s"
+        source = (f"rate {r['q']}" if r["kind"] == "rate"
+                  else f"pressure {r['p_ramp']} over {r['t_ramp']} s")
         warned = "yes" if "rho c_s^2" in r["warnings"] else ""
         md.append(f"| {source} | {r['outcome']} | {r['peak_pressure']} | "
                   f"{r['peak_density_deviation']} | {r['bonds_broken']} | {r['limit_crossed']} | "

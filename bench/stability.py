@@ -1,19 +1,21 @@
 #!/usr/bin/python3
 """Stability envelope of the coupled runs through build/bplbm (BENCHMARKS.md, "Stability envelope").
 
-  stability.py [--quick] [--out DIR] [--bplbm BIN]
+  stability.py [--quick] [--out DIR] [--bplbm BIN] [--only SWEEP]
 
-Three sweeps, each run for a fixed number of steps, one CSV row per run and one JSON line
-(stdout and $BPLBM_JSONL) per sweep:
+Three sweeps (bench/stability.sh runs them after the cavity), each run for a fixed number of
+steps, one CSV row per run and one JSON line (stdout and $BPLBM_JSONL) per sweep:
   density_ratio   bench/stability/in.grain_pair: a settling and a colliding pair of IMB discs
                   (D2Q9), rho_p/rho_f 0.5..10, target grain speeds up to lattice Ma 0.3, and at
                   Ma 0.1 the relaxation time tau (the edge moves with it);
   dem_timestep    bench/stability/in.dem_timestep: the bonded hydraulic-fracture sample without
-                  damping, the DEM step as a fraction of pair bpm/contact's critical step;
-  injection_rate  examples/hydraulic_fracture/in.hydrofrac (the quick case of bench/hydrofrac_quick.sh):
-                  the injection rate q and the pressure ramp P over t_ramp raised.
+                  damping or friction, the DEM step as a fraction of pair bpm/contact's
+                  critical step, for the same physical time;
+  injection_rate  examples/hydraulic_fracture/in.hydrofrac (the quick case of
+                  bench/hydrofrac_quick.sh): the injection rate q and the pressure p_ramp
+                  reached over t_ramp raised.
 A run fails when LIGGGHTS stops with an ERROR (the message's limit is recorded) or when its
-result is unphysical by the sweep's own criterion (below). Writes DIR/stability_<sweep>.csv.
+result breaks the sweep's own criterion (the constants below). Writes DIR/stability_SWEEP.csv.
 """
 import argparse
 import csv
@@ -29,12 +31,12 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INPUTS = os.path.join(ROOT, "bench", "stability")
 HYDROFRAC = os.path.join(ROOT, "examples", "hydraulic_fracture")
-COLLIDE_GROWTH = 1.05   # a launched pair has no energy source: a grain faster than 1.05 U is unphysical
+COLLIDE_GROWTH = 1.05   # nothing feeds a launched pair energy: a grain faster than 1.05 U is wrong
 REST_FACTOR = 5.0       # see density_ratio: a launched pair that does not come to rest
 SETTLE_RUNAWAY = 3.0    # a settling grain faster than 3x its estimated terminal speed runs away
 ENERGY_DRIFT = 0.05     # a free elastic packing: a mean energy drifting by more is not conserved
 ENERGY_BLOWUP = 10.0    # E > 10 E0: the integration blew up
-DENSITY_DEVIATION = 0.1  # borehole pressure / (rho c_s^2) above this: not a weakly compressible flow
+DENSITY_DEVIATION = 0.1  # borehole pressure / (rho c_s^2) above it: not weakly compressible
 
 
 def emit(line):
@@ -60,7 +62,8 @@ def error_of(screen):
     """The LIGGGHTS ERROR line without its source location, or ''."""
     for line in screen.splitlines():
         if line.startswith("ERROR"):
-            return re.sub(r" \([^()]*\.cpp:\d+\)$", "", line[len("ERROR: "):] if line.startswith("ERROR: ") else line)
+            text = line[len("ERROR: "):] if line.startswith("ERROR: ") else line
+            return re.sub(r" \([^()]*\.cpp:\d+\)$", "", text)
     return ""
 
 
@@ -114,7 +117,7 @@ def density_ratio(args, work):
     runs += [("collide", r, 0.1, tau) for tau in taus for r in tau_ratios]
     rows = []
     for mode, ratio, ma, tau in runs:
-        status, screen = bplbm(args.bplbm, os.path.join(INPUTS, "in.grain_pair"),
+        _, screen = bplbm(args.bplbm, os.path.join(INPUTS, "in.grain_pair"),
                                {"settle": int(mode == "settle"), "ratio": ratio, "ma": ma,
                                 "tau": tau, "lb_steps": lb_steps}, work)
         speeds = thermo_rows(screen, 4)  # step, Ma of disc 1 and 2, largest fluid Ma
@@ -156,7 +159,8 @@ def density_ratio(args, work):
                 final > REST_FACTOR * reference and final > 1e-3:
             r["outcome"] = "unphysical"
             r["limit_crossed"] = r["message"] = \
-                f"not at rest: {final:.3g} U at the end, {final / reference:.3g}x the rho_p/rho_f 1 pair"
+                f"not at rest: {final:.3g} U at the end, {final / reference:.3g}x the " \
+                "rho_p/rho_f 1 pair"
             print(f"density_ratio collide rho_p/rho_f {r['ratio']:5g} Ma {r['target_mach']:4g} "
                   f"tau {r['tau']:5g}: unphysical ({r['limit_crossed']})", flush=True)
     # At target speeds up to Ma 0.1 the imposed speed itself cannot trip the fluid's Mach guard:
@@ -197,7 +201,7 @@ def dem_timestep(args, work):
     rows = []
     for fraction in fractions:
         steps = round(duration / fraction)
-        status, screen = bplbm(args.bplbm, os.path.join(INPUTS, "in.dem_timestep"),
+        _, screen = bplbm(args.bplbm, os.path.join(INPUTS, "in.dem_timestep"),
                                {"sample": sample, "fraction": fraction, "steps": steps,
                                 "thermo_every": steps // 50}, work)
         m = re.search(r"critical time step sqrt\(m_min/k_max\) = ([\d.e+-]+)", screen)
@@ -205,7 +209,8 @@ def dem_timestep(args, work):
         m = re.search(r"dem_timestep_setup dt_crit ([\d.e+-]+) dt ([\d.e+-]+)", screen)
         dt_crit, dt = (float(m.group(1)), float(m.group(2))) if m else (float("nan"),) * 2
         if m and abs(printed / dt_crit - 1) > 1e-4:
-            sys.exit(f"stability.py: in.dem_timestep's dt_crit {dt_crit} differs from the pair's {printed}")
+            sys.exit(f"stability.py: in.dem_timestep's dt_crit {dt_crit} differs from the "
+                     f"pair's {printed}")
         rows9 = thermo_rows(screen, 9)  # step atoms ke erot pe E intact tensile shear
         energy = [r[5] for r in rows9]
         e0 = energy[0] if energy else float("nan")
@@ -231,15 +236,18 @@ def dem_timestep(args, work):
                      "energy_drift": f"{drift:.4g}", "bonds_broken": broken,
                      "grains_lost": lost, "limit_crossed": bad, "message": error,
                      "warnings": " | ".join(warnings_of(screen))})
-        print(f"dem_timestep dt/dt_crit {fraction:5g}: {outcome} (energy fluctuation {fluctuation:.3g}, "
+        print(f"dem_timestep dt/dt_crit {fraction:5g}: {outcome} "
+              f"(energy fluctuation {fluctuation:.3g}, "
               f"drift {drift:.3g}, "
               f"{broken:g} bonds broken){(' ' + bad) if bad else ''}", flush=True)
     good = [r["fraction"] for r in rows if r["outcome"] == "stable"]
     first_bad = [r["fraction"] for r in rows if r["outcome"] in ("drift", "blew up")]
-    return rows, {"case": "stability_dem_timestep", "quantity": "largest_stable_fraction_of_dt_crit",
+    return rows, {"case": "stability_dem_timestep",
+                  "quantity": "largest_stable_fraction_of_dt_crit",
                   "value": max(good, default=None),
                   "smallest_failing_fraction": min(first_bad, default=None),
-                  "dt_crit": rows[0]["dt_crit"], "duration_in_dt_crit": duration, "energy_drift_limit": ENERGY_DRIFT,
+                  "dt_crit": rows[0]["dt_crit"], "duration_in_dt_crit": duration,
+                  "energy_drift_limit": ENERGY_DRIFT,
                   "grains": 600}
 
 
@@ -259,7 +267,8 @@ def injection_rate(args, work):
         variables = {"sample": sample, "t_confine": 0.04, "t_inject": 0.01, "out_every": 100000}
         variables.update({"q": q} if kind == "rate" else {"p_ramp": p_ramp, "t_ramp": t_ramp})
         started = time.time()
-        status, screen = bplbm(args.bplbm, os.path.join(HYDROFRAC, "in.hydrofrac"), variables, run_dir)
+        _, screen = bplbm(args.bplbm, os.path.join(HYDROFRAC, "in.hydrofrac"), variables,
+                          run_dir)
         m = re.search(r"rho_cs2 ([\d.e+-]+)", screen)
         rho_cs2 = float(m.group(1)) if m else float("nan")
         log = []
@@ -283,15 +292,18 @@ def injection_rate(args, work):
                      "outcome": outcome, "peak_pressure": f"{p_peak:.5g}",
                      "peak_density_deviation": f"{deviation:.4g}", "bonds_broken": broken,
                      "limit_crossed": bad, "message": error,
-                     "warnings": " | ".join(warnings_of(screen)), "wall_s": f"{time.time() - started:.1f}"})
+                     "warnings": " | ".join(warnings_of(screen)),
+                     "wall_s": f"{time.time() - started:.1f}"})
         label = f"q {q:g}" if kind == "rate" else f"p_ramp {p_ramp:g} over {t_ramp:g} s"
-        print(f"injection_rate {label}: {outcome} (peak p {p_peak:.4g} Pa = {deviation:.3g} rho c_s^2, "
+        print(f"injection_rate {label}: {outcome} "
+              f"(peak p {p_peak:.4g} Pa = {deviation:.3g} rho c_s^2, "
               f"{broken:g} bonds broken){(' ' + bad) if bad else ''}", flush=True)
     rates = [r for r in rows if r["kind"] == "rate"]
     good = [r["q"] for r in rates if r["outcome"] == "stable"]
     bad_q = [r["q"] for r in rates if r["outcome"] != "stable"]
-    return rows, {"case": "stability_injection_rate", "quantity": "largest_weakly_compressible_rate",
-                  "value": max(good, default=None), "smallest_failing_rate": min(bad_q, default=None),
+    return rows, {"case": "stability_injection_rate",
+                  "quantity": "largest_weakly_compressible_rate", "value": max(good, default=None),
+                  "smallest_failing_rate": min(bad_q, default=None),
                   "density_deviation_limit": DENSITY_DEVIATION, "rho_cs2": rows[0]["rho_cs2"],
                   "grains": 600, "t_inject": 0.01}
 
