@@ -32,7 +32,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 INPUTS = os.path.join(ROOT, "bench", "stability")
 HYDROFRAC = os.path.join(ROOT, "examples", "hydraulic_fracture")
 COLLIDE_GROWTH = 1.05   # nothing feeds a launched pair energy: a grain faster than 1.05 U is wrong
-REST_FACTOR = 5.0       # see density_ratio: a launched pair that does not come to rest
+REST_FACTOR = 5.0       # see density_ratio: a light launched pair that does not come to rest
 SETTLE_RUNAWAY = 3.0    # a settling grain faster than 3x its estimated terminal speed runs away
 ENERGY_DRIFT = 0.05     # a free elastic packing: a mean energy drifting by more is not conserved
 ENERGY_BLOWUP = 10.0    # E > 10 E0: the integration blew up
@@ -148,15 +148,16 @@ def density_ratio(args, work):
         print(f"density_ratio {mode:7s} rho_p/rho_f {ratio:5g} Ma {ma:4g} tau {tau:5g}: "
               f"{outcome}{(' (' + (limit or growth) + ')') if outcome != 'stable' else ''}",
               flush=True)
-    # A launched pair comes to rest: one still moving at the end, faster than REST_FACTOR times the
-    # pair of rho_p/rho_f = 1 at the same tau and speed, oscillates (energy from the coupling).
+    # A launched pair lighter than the fluid has less momentum than the pair of rho_p/rho_f = 1 at
+    # the same tau and speed and comes to rest no later: one still moving at the end, faster than
+    # REST_FACTOR times that pair, oscillates (energy from the coupling).
     rest = {(r["tau"], r["target_mach"]): float(r["final_speed_over_U"]) for r in rows
             if r["mode"] == "collide" and r["ratio"] == 1.0 and r["outcome"] == "stable"}
     for r in rows:
         reference = rest.get((r["tau"], r["target_mach"]))
         final = float(r["final_speed_over_U"])
-        if r["mode"] == "collide" and r["outcome"] == "stable" and reference is not None and \
-                final > REST_FACTOR * reference and final > 1e-3:
+        if r["mode"] == "collide" and r["ratio"] < 1.0 and r["outcome"] == "stable" and \
+                reference is not None and final > REST_FACTOR * reference and final > 1e-3:
             r["outcome"] = "unphysical"
             r["limit_crossed"] = r["message"] = \
                 f"not at rest: {final:.3g} U at the end, {final / reference:.3g}x the " \
