@@ -7,6 +7,7 @@
 // about the borehole centre (compute bpm/cracks in in.hydrofrac).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -32,6 +33,19 @@ const std::string kExample = HYDROFRAC_EXAMPLE;
 // Settings of the quick case (slower injection and shorter than the default, no VTK output).
 const bplbm_test::Vars kQuick = {
     {"q", "1.0e-3"}, {"t_confine", "0.04"}, {"t_inject", "0.04"}, {"out_every", "100000"}};
+
+// The quick settings with `extra` (a name given again replaces the quick value: bplbm keeps the
+// first -var of a name).
+bplbm_test::Vars quick_with(const bplbm_test::Vars& extra) {
+  bplbm_test::Vars vars;
+  for (const auto& quick : kQuick) {
+    bool replaced = false;
+    for (const auto& e : extra) replaced = replaced || e.first == quick.first;
+    if (!replaced) vars.push_back(quick);
+  }
+  vars.insert(vars.end(), extra.begin(), extra.end());
+  return vars;
+}
 
 // Columns of breaks.txt.
 enum Column {
@@ -114,14 +128,13 @@ class Hydrofrac : public ::testing::Test {
     prepared_ = run_bplbm("prepare", kExample + "/in.prepare", {{"n_grains", "600"}});
     prepare_s_ = clock.seconds();
     sample_ = prepared_.dir + "/sample.restart";
+    solid_sample_ = prepared_.dir + "/sample_solid.restart";
   }
 
   // in.hydrofrac of the quick case with `extra` settings, in its own directory.
   static bplbm_test::Run fracture(const std::string& name, bplbm_test::Vars extra) {
-    bplbm_test::Vars vars = kQuick;
-    vars.push_back({"sample", sample_});
-    vars.insert(vars.end(), extra.begin(), extra.end());
-    return run_bplbm(name, kExample + "/in.hydrofrac", vars);
+    extra.push_back({"sample", sample_});
+    return run_bplbm(name, kExample + "/in.hydrofrac", quick_with(extra));
   }
 
   // The anisotropic case sigma_xx = 2 sigma_yy on `ranks` ranks, run once per rank count.
@@ -129,10 +142,8 @@ class Hydrofrac : public ::testing::Test {
     static bplbm_test::Run runs[3];
     static bool done[3] = {false, false, false};
     if (!done[ranks]) {
-      bplbm_test::Vars vars = kQuick;
-      vars.push_back({"sample", sample_});
-      vars.push_back({"sigma_xx", "-200"});
-      vars.push_back({"sigma_yy", "-100"});
+      const bplbm_test::Vars vars =
+          quick_with({{"sample", sample_}, {"sigma_xx", "-200"}, {"sigma_yy", "-100"}});
       runs[ranks] =
           run_bplbm("aniso_x_np" + std::to_string(ranks), kExample + "/in.hydrofrac", vars, ranks);
       done[ranks] = true;
@@ -141,7 +152,7 @@ class Hydrofrac : public ::testing::Test {
   }
 
   static bplbm_test::Run prepared_;
-  static std::string sample_;
+  static std::string sample_, solid_sample_;  // with and without the borehole
   static double prepare_s_;
 };
 
@@ -155,6 +166,7 @@ std::size_t peak_row(const std::vector<std::vector<double>>& rows) {
 
 bplbm_test::Run Hydrofrac::prepared_;
 std::string Hydrofrac::sample_;
+std::string Hydrofrac::solid_sample_;
 double Hydrofrac::prepare_s_ = 0.0;
 
 TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
@@ -162,12 +174,13 @@ TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
   // sample_packing area_fraction A contact_number Z grains N bonds B locked_in_ratio L
   const std::vector<double> v = numbers_after(prepared_.text, "sample_packing");
   ASSERT_EQ(v.size(), 5u) << tail(prepared_.text);
-  // Dense random 2D packings of polydisperse discs: area fraction 0.80-0.84 (jammed), mean
-  // contact number 3-4 (isostatic 3 with friction, 4 without); locked-in stress < 5%.
+  // Compacted without friction: a jammed random 2D packing of polydisperse discs, area fraction
+  // 0.84 (O'Hern et al. 2003) and mean contact number 4 (isostatic without friction; the bonds
+  // also join pairs within the bonding tolerance); locked-in stress < 5%.
   EXPECT_TRUE(
-      bplbm::report_absolute("sample_packing", "area_fraction", v[0], 0.82, 0.02, prepare_s_));
+      bplbm::report_absolute("sample_packing", "area_fraction", v[0], 0.84, 0.02, prepare_s_));
   EXPECT_TRUE(
-      bplbm::report_absolute("sample_packing", "contact_number", v[1], 3.5, 0.5, prepare_s_));
+      bplbm::report_absolute("sample_packing", "contact_number", v[1], 4.0, 0.5, prepare_s_));
   // Isotropy: a random isotropic fabric of N bonds has an anisotropy of about sqrt(2 / N) (0.05
   // for the ~900 bonds of the quick sample).
   EXPECT_TRUE(bplbm::report_absolute("sample_packing", "fabric_anisotropy",
@@ -177,6 +190,46 @@ TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
       bplbm::report_absolute("sample_packing", "locked_in_ratio", v[4], 0.0, 0.05, prepare_s_));
 }
 
+// Stress boundary: the bonded sample before the borehole is carved, confined (in.hydrofrac -var
+// t_inject 0) with principal axes along x and y and rotated; the Love-Weber mean stress (compute
+// stress/atom) of the grains between 2 d_large and 0.7 R is the applied stress within 5% of the
+// largest applied component, per component.
+TEST_F(Hydrofrac, StressBoundaryHoldsTheInterior) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  struct Load {
+    const char* name;
+    const char *xx, *yy, *xy;
+  };
+  for (const Load& load :
+       {Load{"aligned", "-200", "-100", "0"}, Load{"rotated", "-150", "-150", "-50"}}) {
+    const bplbm::Stopwatch clock;
+    const bplbm_test::Vars vars = quick_with({{"sample", solid_sample_},
+                                              {"t_inject", "0"},
+                                              {"sigma_xx", load.xx},
+                                              {"sigma_yy", load.yy},
+                                              {"sigma_xy", load.xy}});
+    const auto run = run_bplbm(std::string("solid_") + load.name, kExample + "/in.hydrofrac", vars);
+    ASSERT_EQ(run.status, 0) << tail(run.text);
+    // applied xx yy xy measured xx yy xy
+    const std::vector<double> v = numbers_after(run.text, "hydrofrac_confined applied");
+    ASSERT_GE(v.size(), 6u) << tail(run.text);
+    // relative to the component, or to the largest component for one applied as zero
+    const double scale = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+    const char* component[3] = {"xx", "yy", "xy"};
+    for (int c = 0; c < 3; ++c) {
+      const double reference = v[c] != 0.0 ? std::fabs(v[c]) : scale;
+      EXPECT_TRUE(bplbm::report_error(
+          "hydrofrac_stress_boundary", std::string("interior_mean_stress_") + component[c],
+          v[3 + c], v[c], "rel_error", std::fabs(v[3 + c] - v[c]) / reference, 0.05,
+          clock.seconds(),
+          bplbm::JsonLine()
+              .add("load", load.name)
+              .add("error_over", v[c] != 0.0 ? "the component" : "the largest applied component")
+              .add("region", "2 d_large < r < 0.7 R of the sample without borehole")));
+    }
+  }
+}
+
 // sigma_xx = 2 sigma_yy (compression): breakdown, and the crack runs along x.
 TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
@@ -184,8 +237,9 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   const auto& run = aniso_x(1);
   ASSERT_EQ(run.status, 0) << tail(run.text);
   // Stress boundary: Love-Weber mean stress (compute stress/atom) of the whole confined sample over
-  // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (the
-  // interior measure, reported).
+  // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (reported:
+  // in a hollow disc of finite size the annulus carries more than the far field, see
+  // StressBoundaryHoldsTheInterior for the judged interior check).
   const std::vector<double> whole = numbers_after(run.text, "hydrofrac_confined_whole measured");
   const std::vector<double> annulus = numbers_after(run.text, "hydrofrac_confined applied");
   ASSERT_EQ(whole.size(), 3u) << tail(run.text);
@@ -195,8 +249,9 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
     EXPECT_TRUE(bplbm::report_relative("hydrofrac_stress_boundary",
                                        std::string("sample_mean_stress_") + axis[c], whole[c],
                                        annulus[c], 0.05, clock.seconds()));
-    // Reported, not judged: around the borehole the stress concentrates (Kirsch), so the
-    // annulus does not carry the far-field stress.
+    // Reported, not judged: the elastic hollow disc with a / R = 0.3 carries -226 / -103 in this
+    // annulus under -200 / -100 (the mean of the whole body is sigma / (1 - a^2 / R^2)), more
+    // where the cut grains of the borehole wall carry less.
     bplbm::JsonLine()
         .add("case", "hydrofrac_stress_boundary")
         .add("quantity", std::string("annulus_mean_stress_") + axis[c])
@@ -204,7 +259,7 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
         .add("reference", annulus[c])
         .add("rel_error", std::fabs(annulus[3 + c] - annulus[c]) / std::fabs(annulus[c]))
         .add("wall_s", clock.seconds())
-        .add("source", "annulus from the borehole to 0.7 R: the Kirsch concentration, reported")
+        .add("source", "annulus from the borehole to 0.7 R of the hollow disc, reported")
         .emit();
   }
   const auto rows = read_table(run.dir + "/breaks.txt");
