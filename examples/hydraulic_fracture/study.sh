@@ -2,8 +2,10 @@
 # Parameter study of in.hydrofrac on one prepared sample: breakdown pressure P_b (peak borehole
 # pressure) against the isotropic confining stress (slope dP_b/dsigma, to compare with 2 for a
 # non-penetrating fluid, Hubbert & Willis 1957, and 1/(1 - eta) in [1, 2] for a penetrating one,
-# Haimson & Fairhurst 1967), the injection rate and the fluid viscosity. Writes one JSON line per
-# result (case keys hydrofrac_confinement_slope, hydrofrac_rate_trend, hydrofrac_viscosity_trend)
+# Haimson & Fairhurst 1967), the injection rate and the fluid viscosity, and the unconfined
+# breakdown pressure next to the sample's Brazilian tensile strength. Writes one JSON line per
+# result (case keys hydrofrac_confinement_slope, hydrofrac_rate_trend, hydrofrac_viscosity_trend,
+# hydrofrac_strength)
 # to study.jsonl and a table to study.txt, in the current directory. A run whose pressure is still
 # rising at the end of the injection (T_INJECT, default 0.08 s) has no breakdown: its P_b is
 # listed negative and fails the checks.
@@ -20,6 +22,7 @@ start=$(date +%s)
 
 "$bplbm" -in "$here/in.prepare" -var n_grains "$n_grains" -log prepare.log > prepare.txt
 sample=$(pwd)/sample.restart
+solid=$(pwd)/sample_solid.restart
 
 # peak NAME VARS...: runs in.hydrofrac in NAME/ (injecting for RUN_T_INJECT if set, else T_INJECT)
 # and prints its peak borehole pressure; a
@@ -53,10 +56,18 @@ q_hi=$(peak rate_hi -var q 2.0e-3)
 nu_lo=$(peak nu_lo -var nu 5.0e-4)
 nu_hi=$(peak nu_hi -var nu 2.0e-3)
 echo "q 5e-4 P_b $q_lo; q 2e-3 P_b $q_hi; nu 5e-4 P_b $nu_lo; nu 2e-3 P_b $nu_hi" >> study.txt
+# strength: the unconfined breakdown pressure and the Brazilian tensile strength of the sample
+# before its borehole was carved (in.hydrofrac -var brazilian 1: the same bonds)
+pb_0=$(peak sigma_0 -var sigma_xx 0 -var sigma_yy 0)
+mkdir -p brazilian
+(cd brazilian && "$bplbm" -in "$here/in.hydrofrac" -var sample "$solid" -var brazilian 1 -log log.txt > screen.txt)
+sigma_t=$(awk '$1 == "hydrofrac_brazilian" { print $7 }' brazilian/screen.txt)
+echo "sigma 0 P_b $pb_0; Brazilian tensile strength $sigma_t" >> study.txt
 wall=$(( $(date +%s) - start ))
 
 awk -v slope="$slope" -v mono="$monotonic" -v qlo="$q_lo" -v qhi="$q_hi" -v nlo="$nu_lo" \
-    -v nhi="$nu_hi" -v n="$n_grains" -v wall="$wall" -v pbs="${pbs[*]}" 'BEGIN {
+    -v nhi="$nu_hi" -v n="$n_grains" -v wall="$wall" -v pbs="${pbs[*]}" -v pb0="$pb_0" \
+    -v st="$sigma_t" 'BEGIN {
   src = "\"source\":\"examples/hydraulic_fracture/study.sh\""
   # the slope must lie in [1, 2] within 15%: [0.85, 2.3]; error = distance from that band
   err = slope < 1 ? 1 - slope : (slope > 2 ? slope - 2 : 0)
@@ -68,5 +79,9 @@ awk -v slope="$slope" -v mono="$monotonic" -v qlo="$q_lo" -v qhi="$q_hi" -v nlo=
   printf "{\"case\":\"hydrofrac_rate_trend\",\"quantity\":\"Pb_ratio_q_x4\",\"value\":%g,\"reference\":1,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,%s}\n", qhi / qlo, ok, wall, n, src
   ok = nhi > nlo && nlo > 0 ? "true" : "false"
   printf "{\"case\":\"hydrofrac_viscosity_trend\",\"quantity\":\"Pb_ratio_nu_x4\",\"value\":%g,\"reference\":1,\"pass\":%s,\"wall_s\":%d,\"grains\":%d,%s}\n", nhi / nlo, ok, wall, n, src
+  # strength, reported (elastic limit without confinement, Hubbert & Willis 1957: P_b = T)
+  printf "{\"case\":\"hydrofrac_strength\",\"quantity\":\"brazilian_tensile_strength\",\"value\":%g,\"wall_s\":%d,\"grains\":%d,%s}\n", st, wall, n, src
+  printf "{\"case\":\"hydrofrac_strength\",\"quantity\":\"unconfined_breakdown_pressure\",\"value\":%g,\"wall_s\":%d,\"grains\":%d,%s}\n", pb0, wall, n, src
+  printf "{\"case\":\"hydrofrac_strength\",\"quantity\":\"breakdown_over_tensile_strength\",\"value\":%g,\"reference\":1,\"wall_s\":%d,\"grains\":%d,%s}\n", pb0 / st, wall, n, src
 }' | tee study.jsonl
 cat study.txt

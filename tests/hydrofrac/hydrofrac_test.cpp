@@ -230,6 +230,53 @@ TEST_F(Hydrofrac, StressBoundaryHoldsTheInterior) {
   }
 }
 
+// Strength: the Brazilian tensile strength of the sample before the borehole is carved
+// (in.hydrofrac -var brazilian 1: the same bonds) next to the breakdown pressure without
+// confinement, reported (the elastic borehole limits: P_b = T for a non-penetrating fluid, Hubbert
+// & Willis 1957).
+TEST_F(Hydrofrac, StrengthBrazilianAndUnconfinedBreakdown) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto disc = run_bplbm("brazilian", kExample + "/in.hydrofrac",
+                              quick_with({{"sample", solid_sample_}, {"brazilian", "1"}}));
+  ASSERT_EQ(disc.status, 0) << tail(disc.text);
+  // peak_load F diameter D tensile_strength T broken N broken_at_peak M angle A anisotropy B
+  const std::vector<double> b = numbers_after(disc.text, "hydrofrac_brazilian peak_load");
+  ASSERT_EQ(b.size(), 7u) << tail(disc.text);
+  const double tensile_strength = b[2];
+  EXPECT_GT(b[3], 20) << "the disc did not fail";
+  EXPECT_GT(b[3], b[4]) << "the peak load is not before the failure";
+  const auto unconfined = fracture("unconfined", {{"sigma_xx", "0"}, {"sigma_yy", "0"}});
+  ASSERT_EQ(unconfined.status, 0) << tail(unconfined.text);
+  const auto rows = read_table(unconfined.dir + "/breaks.txt");
+  ASSERT_GT(rows.size(), 10u);
+  const std::size_t peak = peak_row(rows);
+  EXPECT_LT(peak + 1, rows.size()) << "no breakdown peak before the end of the injection";
+  const double breakdown = rows[peak][kPressure];
+  const double w = clock.seconds();
+  const auto reported = [&](const char* quantity, double value) {
+    bplbm::JsonLine()
+        .add("case", "hydrofrac_strength")
+        .add("quantity", quantity)
+        .add("value", value)
+        .add("wall_s", w)
+        .add("source", "quick sample, reported")
+        .emit();
+  };
+  reported("brazilian_tensile_strength", tensile_strength);
+  reported("unconfined_breakdown_pressure", breakdown);
+  reported("breakdown_over_tensile_strength", breakdown / tensile_strength);
+  bplbm::JsonLine()
+      .add("case", "hydrofrac_strength")
+      .add("quantity", "brazilian_crack_angle_deg")
+      .add("value", b[5])
+      .add("anisotropy", b[6])
+      .add("broken", b[3])
+      .add("wall_s", w)
+      .add("source", "the split of the disc, along the loading axis y (90 degrees)")
+      .emit();
+}
+
 // sigma_xx = 2 sigma_yy (compression): breakdown, and the crack runs along x.
 TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
