@@ -54,17 +54,25 @@ FixStressBoundary::FixStressBoundary(LAMMPS* lmp, int narg, char** arg) : Fix(lm
       ramp_ = args.at_least("ramp T", 0.0);
     } else if (!std::strcmp(key, "thickness")) {
       thickness_ = args.greater("thickness t", 0.0);
+    } else if (!std::strcmp(key, "target")) {
+      target_fraction_ = args.greater("target PHI", 0.0);
+      if (target_fraction_ > stress::kDensestDiscPacking)
+        args.fail(
+            "target PHI = %g cannot be reached: no packing of discs is denser than the hexagonal "
+            "one, %.4f; give an area fraction in (0, %.4f] (dense random packings: 0.80-0.86)",
+            target_fraction_, stress::kDensestDiscPacking, stress::kDensestDiscPacking);
+      target_steps_ = args.integer_at_least("target N", 1);
     } else {
       args.fail(
           "unknown keyword '%s' (allowed: stress, principal, centre, sectors, every, ramp, "
-          "thickness)",
+          "thickness, target)",
           key);
     }
   }
   if (!stress_given) args.fail("give the stress (stress SXX SYY SXY or principal S1 S2 ANGLE)");
 
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
   start_step_ = update->ntimestep;
@@ -141,23 +149,26 @@ void FixStressBoundary::find_boundary_grains() {
   }
 }
 
-// Positions of the boundary grains on every rank (each is owned by one rank).
+// Positions and radii of the boundary grains on every rank (each is owned by one rank).
 void FixStressBoundary::gather_boundary_positions() {
   const int n = int(boundary_tags_.size());
-  std::vector<double> local(2 * n, 0.0), sum(2 * n);
+  std::vector<double> local(3 * n, 0.0), sum(3 * n);
   for (int k = 0; k < n; ++k) {
     const int i = atom->map(boundary_tags_[k]);
     if (i >= 0 && i < atom->nlocal) {
-      local[2 * k] = atom->x[i][0];
-      local[2 * k + 1] = atom->x[i][1];
+      local[3 * k] = atom->x[i][0];
+      local[3 * k + 1] = atom->x[i][1];
+      local[3 * k + 2] = atom->radius[i];
     }
   }
-  MPI_Allreduce(local.data(), sum.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local.data(), sum.data(), 3 * n, MPI_DOUBLE, MPI_SUM, world);
   bx_.resize(n);
   by_.resize(n);
+  br_.resize(n);
   for (int k = 0; k < n; ++k) {
-    bx_[k] = sum[2 * k];
-    by_[k] = sum[2 * k + 1];
+    bx_[k] = sum[3 * k];
+    by_[k] = sum[3 * k + 1];
+    br_[k] = sum[3 * k + 2];
   }
 }
 
@@ -175,6 +186,37 @@ void FixStressBoundary::post_force(int) {
     f[i][0] += fx_[k];
     f[i][1] += fy_[k];
   }
+  area_fraction_ = measure_area_fraction();
+  if (target_steps_ > 0 && update->ntimestep - start_step_ == target_steps_) check_target();
+}
+
+// Area fraction of the group's grains inside the boundary polygon: the discs of the other grains
+// whole, the boundary grains' by stress::boundary_disc_area_inside.
+double FixStressBoundary::measure_area_fraction() const {
+  double local = 0.0, others;
+  const double* radius = atom->radius;
+  const int* mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (mask[i] & groupbit) local += kPi * radius[i] * radius[i];
+  for (const int tag : boundary_tags_) {
+    const int i = atom->map(tag);
+    if (i >= 0 && i < atom->nlocal) local -= kPi * radius[i] * radius[i];
+  }
+  MPI_Allreduce(&local, &others, 1, MPI_DOUBLE, MPI_SUM, world);
+  return area_ > 0.0 ? (others + stress::boundary_disc_area_inside(bx_, by_, br_)) / area_ : 0.0;
+}
+
+// The compaction target (keyword target PHI N), checked N steps after the fix's start.
+void FixStressBoundary::check_target() const {
+  if (area_fraction_ >= target_fraction_) return;
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "Fix stress/boundary: compaction target not reached: area fraction %.4f after %ld "
+                "steps, target PHI = %g (target %g %ld); raise the stress, lower the friction, "
+                "give more steps N or a lower PHI",
+                area_fraction_, long(target_steps_), target_fraction_, target_fraction_,
+                long(target_steps_));
+  error->all(FLERR, msg);
 }
 
 double FixStressBoundary::compute_vector(int n) {
@@ -189,7 +231,9 @@ double FixStressBoundary::compute_vector(int n) {
       return factor_ * sigma_.yy;
     case 4:
       return factor_ * sigma_.xy;
-    default:
+    case 5:
       return std::sqrt(std::max(area_, 0.0) / kPi);
+    default:
+      return area_fraction_;
   }
 }

@@ -32,6 +32,8 @@ class FixStressBoundary : public Fix {
  private:
   void find_boundary_grains();
   void gather_boundary_positions();
+  double measure_area_fraction() const;
+  void check_target() const;
 
   bplbm::stress::Stress2 sigma_;  // target stress (compression negative)
   double centre_[2] = {0.0, 0.0};
@@ -42,10 +44,13 @@ class FixStressBoundary : public Fix {
   double thickness_ = 1.0;
   bigint start_step_ = 0;
 
-  std::vector<int> boundary_tags_;  // one per non-empty sector, counter-clockwise
-  std::vector<double> bx_, by_, fx_, fy_;
+  std::vector<int> boundary_tags_;              // one per non-empty sector, counter-clockwise
+  std::vector<double> bx_, by_, br_, fx_, fy_;  // boundary grains: centres, radii, loads
   double area_ = 0.0;
   double factor_ = 0.0;  // current ramp factor
+  double area_fraction_ = 0.0;
+  double target_fraction_ = 0.0;  // 0: no compaction target
+  bigint target_steps_ = 0;       // the target must be reached this many steps after the start
 };
 
 }  // namespace LAMMPS_NS

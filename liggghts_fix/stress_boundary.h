@@ -84,6 +84,26 @@ inline Stress2 mean_stress_of_loads(const std::vector<double>& x, const std::vec
   return {s.xx / v, s.yy / v, s.xy / v};
 }
 
+// Area fraction of the densest packing of equal discs, pi / (2 sqrt 3) (hexagonal; Thue 1910):
+// no disc packing reaches more.
+constexpr double kDensestDiscPacking = 0.90689968211710892;
+
+// Disc area of the boundary grains (radii r_k, centred on the corners of the counter-clockwise
+// polygon (x_k, y_k)) inside the polygon: the sector of each disc within its corner's interior
+// angle theta_k = pi - (turn of the boundary at k), theta_k r_k^2 / 2 (sum theta_k = (n - 2) pi).
+inline double boundary_disc_area_inside(const std::vector<double>& x, const std::vector<double>& y,
+                                        const std::vector<double>& r) {
+  const std::size_t n = x.size();
+  double area = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t prev = (k + n - 1) % n, next = (k + 1) % n;
+    const double ax = x[k] - x[prev], ay = y[k] - y[prev], bx = x[next] - x[k], by = y[next] - y[k];
+    const double turn = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+    area += 0.5 * (3.14159265358979323846 - turn) * r[k] * r[k];
+  }
+  return area;
+}
+
 // Linear ramp factor min(1, t / t_ramp) (1 when t_ramp <= 0).
 inline double ramp_factor(double t, double t_ramp) {
   return t_ramp > 0.0 && t < t_ramp ? (t > 0.0 ? t / t_ramp : 0.0) : 1.0;

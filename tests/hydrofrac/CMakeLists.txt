@@ -25,7 +25,9 @@ foreach(np 1 2)
           "off_centre|boundary grains (non-empty sectors of 8"
           "no_stress|give the stress"
           "few_sectors|sectors N = 2 must be an integer >= 3"
-          "three_d|works in 2D only")
+          "three_d|works in 2D only"
+          "target_unreachable|target PHI = 0.95 cannot be reached"
+          "target_not_reached|compaction target not reached: area fraction 0.7")
     string(REPLACE "|" ";" parts "${case_message}")
     list(GET parts 0 case)
     list(GET parts 1 message)

@@ -109,3 +109,29 @@ TEST(StressBoundary, RampIsLinearThenOne) {
   EXPECT_DOUBLE_EQ(st::ramp_factor(-1.0, 2.0), 0.0);
   EXPECT_DOUBLE_EQ(st::ramp_factor(0.0, 0.0), 1.0);
 }
+
+// A 5 x 5 square lattice of touching discs: the boundary polygon through the 16 outer centres
+// holds pi / 4 of its area in discs (edge grains half inside, corner grains a quarter).
+TEST(StressBoundary, AreaFractionOfASquareLatticeIsPiOverFour) {
+  const double r = 0.5, a = 2 * r;
+  std::vector<double> x, y, radius;
+  for (int k = 0; k < 4; ++k) x.push_back(k * a), y.push_back(0.0);    // bottom, left to right
+  for (int k = 0; k < 4; ++k) x.push_back(4 * a), y.push_back(k * a);  // right, upwards
+  for (int k = 0; k < 4; ++k) x.push_back((4 - k) * a), y.push_back(4 * a);  // top
+  for (int k = 0; k < 4; ++k) x.push_back(0.0), y.push_back((4 - k) * a);    // left, downwards
+  radius.assign(x.size(), r);
+  const double inner = 9 * kPi * r * r;  // the 3 x 3 grains inside
+  const double fraction =
+      (inner + st::boundary_disc_area_inside(x, y, radius)) / st::polygon_area(x, y);
+  EXPECT_NEAR(fraction, kPi / 4, 1e-14);
+  EXPECT_LT(fraction, st::kDensestDiscPacking);
+}
+
+// Any simple polygon: the interior angles sum to (n - 2) pi, so equal discs on its corners put
+// (n - 2) / 2 disc areas inside.
+TEST(StressBoundary, BoundaryDiscsInsideSumTheInteriorAngles) {
+  std::vector<double> x, y;
+  random_ring(37, 0.3, -0.2, 2.0, 11u, x, y);
+  const std::vector<double> radius(x.size(), 0.1);
+  EXPECT_NEAR(st::boundary_disc_area_inside(x, y, radius), 35 * kPi * 0.01 / 2, 1e-12);
+}
