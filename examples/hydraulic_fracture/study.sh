@@ -38,7 +38,7 @@ peak() {
 }
 
 : > study.txt
-sigmas=(50 100 150 200)
+sigmas=(100 200 300 400)
 pbs=()
 for s in "${sigmas[@]}"; do
   pbs+=("$(peak "sigma_$s" -var sigma_xx "-$s" -var sigma_yy "-$s")")

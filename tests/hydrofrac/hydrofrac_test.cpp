@@ -137,13 +137,14 @@ class Hydrofrac : public ::testing::Test {
     return run_bplbm(name, kExample + "/in.hydrofrac", quick_with(extra));
   }
 
-  // The anisotropic case sigma_xx = 2 sigma_yy on `ranks` ranks, run once per rank count.
+  // The anisotropic case sigma_xx = 2 sigma_yy (-400 / -200) on `ranks` ranks, run once per rank
+  // count.
   static const bplbm_test::Run& aniso_x(int ranks) {
     static bplbm_test::Run runs[3];
     static bool done[3] = {false, false, false};
     if (!done[ranks]) {
       const bplbm_test::Vars vars =
-          quick_with({{"sample", sample_}, {"sigma_xx", "-200"}, {"sigma_yy", "-100"}});
+          quick_with({{"sample", sample_}, {"sigma_xx", "-400"}, {"sigma_yy", "-200"}});
       runs[ranks] =
           run_bplbm("aniso_x_np" + std::to_string(ranks), kExample + "/in.hydrofrac", vars, ranks);
       done[ranks] = true;
@@ -201,7 +202,7 @@ TEST_F(Hydrofrac, StressBoundaryHoldsTheInterior) {
     const char *xx, *yy, *xy;
   };
   for (const Load& load :
-       {Load{"aligned", "-200", "-100", "0"}, Load{"rotated", "-150", "-150", "-50"}}) {
+       {Load{"aligned", "-400", "-200", "0"}, Load{"rotated", "-300", "-300", "-100"}}) {
     const bplbm::Stopwatch clock;
     const bplbm_test::Vars vars = quick_with({{"sample", solid_sample_},
                                               {"t_inject", "0"},
@@ -351,7 +352,7 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
 TEST_F(Hydrofrac, OrientationAlongYWithStressesSwapped) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
   const bplbm::Stopwatch clock;
-  const auto run = fracture("aniso_y", {{"sigma_xx", "-100"}, {"sigma_yy", "-200"}});
+  const auto run = fracture("aniso_y", {{"sigma_xx", "-200"}, {"sigma_yy", "-400"}});
   ASSERT_EQ(run.status, 0) << tail(run.text);
   const Orientation o = crack_orientation(run.text);
   ASSERT_GT(o.cracks, 5);
@@ -362,6 +363,41 @@ TEST_F(Hydrofrac, OrientationAlongYWithStressesSwapped) {
                                          .add("angle_deg", o.angle_deg)
                                          .add("cracks", o.cracks)
                                          .add("anisotropy", o.anisotropy)));
+}
+
+// Robustness: two more packings (seeds of in.prepare), each fractured under sigma_xx = 2 sigma_yy
+// and with the stresses swapped: the crack axis within 20 degrees of the larger compression on
+// every one.
+TEST_F(Hydrofrac, OrientationOnOtherPackings) {
+  struct Seeds {
+    const char *packing, *sizes;
+  };
+  for (const Seeds& seeds : {Seeds{"49979687", "67867967"}, Seeds{"86028121", "104395301"}}) {
+    const bplbm::Stopwatch clock;
+    const std::string name = std::string("seed_") + seeds.packing;
+    const auto prepared =
+        run_bplbm(name, kExample + "/in.prepare",
+                  {{"n_grains", "600"}, {"seed", seeds.packing}, {"seed_types", seeds.sizes}});
+    ASSERT_EQ(prepared.status, 0) << tail(prepared.text);
+    for (const bool along_x : {true, false}) {
+      const auto run = run_bplbm(name + (along_x ? "_x" : "_y"), kExample + "/in.hydrofrac",
+                                 quick_with({{"sample", prepared.dir + "/sample.restart"},
+                                             {"sigma_xx", along_x ? "-400" : "-200"},
+                                             {"sigma_yy", along_x ? "-200" : "-400"}}));
+      ASSERT_EQ(run.status, 0) << tail(run.text);
+      const Orientation o = crack_orientation(run.text);
+      ASSERT_GT(o.cracks, 5);
+      EXPECT_TRUE(bplbm::report_absolute(
+          along_x ? "hydrofrac_orientation_x" : "hydrofrac_orientation_y",
+          along_x ? "crack_angle_deg" : "crack_angle_from_y_deg",
+          axis_difference(o.angle_deg, along_x ? 0.0 : 90.0), 0.0, 20.0, clock.seconds(),
+          bplbm::JsonLine()
+              .add("seed", seeds.packing)
+              .add("angle_deg", o.angle_deg)
+              .add("cracks", o.cracks)
+              .add("anisotropy", o.anisotropy)));
+    }
+  }
 }
 
 // The same case on 2 ranks: breakdown pressure within 2%, broken bonds within 5%, crack axis
