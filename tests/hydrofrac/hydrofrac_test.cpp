@@ -7,6 +7,7 @@
 // about the borehole centre (compute bpm/cracks in in.hydrofrac).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -32,6 +33,19 @@ const std::string kExample = HYDROFRAC_EXAMPLE;
 // Settings of the quick case (slower injection and shorter than the default, no VTK output).
 const bplbm_test::Vars kQuick = {
     {"q", "1.0e-3"}, {"t_confine", "0.04"}, {"t_inject", "0.04"}, {"out_every", "100000"}};
+
+// The quick settings with `extra` (a name given again replaces the quick value: bplbm keeps the
+// first -var of a name).
+bplbm_test::Vars quick_with(const bplbm_test::Vars& extra) {
+  bplbm_test::Vars vars;
+  for (const auto& quick : kQuick) {
+    bool replaced = false;
+    for (const auto& e : extra) replaced = replaced || e.first == quick.first;
+    if (!replaced) vars.push_back(quick);
+  }
+  vars.insert(vars.end(), extra.begin(), extra.end());
+  return vars;
+}
 
 // Columns of breaks.txt.
 enum Column {
@@ -114,25 +128,23 @@ class Hydrofrac : public ::testing::Test {
     prepared_ = run_bplbm("prepare", kExample + "/in.prepare", {{"n_grains", "600"}});
     prepare_s_ = clock.seconds();
     sample_ = prepared_.dir + "/sample.restart";
+    solid_sample_ = prepared_.dir + "/sample_solid.restart";
   }
 
   // in.hydrofrac of the quick case with `extra` settings, in its own directory.
   static bplbm_test::Run fracture(const std::string& name, bplbm_test::Vars extra) {
-    bplbm_test::Vars vars = kQuick;
-    vars.push_back({"sample", sample_});
-    vars.insert(vars.end(), extra.begin(), extra.end());
-    return run_bplbm(name, kExample + "/in.hydrofrac", vars);
+    extra.push_back({"sample", sample_});
+    return run_bplbm(name, kExample + "/in.hydrofrac", quick_with(extra));
   }
 
-  // The anisotropic case sigma_xx = 2 sigma_yy on `ranks` ranks, run once per rank count.
+  // The anisotropic case sigma_xx = 2 sigma_yy (-400 / -200) on `ranks` ranks, run once per rank
+  // count.
   static const bplbm_test::Run& aniso_x(int ranks) {
     static bplbm_test::Run runs[3];
     static bool done[3] = {false, false, false};
     if (!done[ranks]) {
-      bplbm_test::Vars vars = kQuick;
-      vars.push_back({"sample", sample_});
-      vars.push_back({"sigma_xx", "-200"});
-      vars.push_back({"sigma_yy", "-100"});
+      const bplbm_test::Vars vars =
+          quick_with({{"sample", sample_}, {"sigma_xx", "-400"}, {"sigma_yy", "-200"}});
       runs[ranks] =
           run_bplbm("aniso_x_np" + std::to_string(ranks), kExample + "/in.hydrofrac", vars, ranks);
       done[ranks] = true;
@@ -141,7 +153,7 @@ class Hydrofrac : public ::testing::Test {
   }
 
   static bplbm_test::Run prepared_;
-  static std::string sample_;
+  static std::string sample_, solid_sample_;  // with and without the borehole
   static double prepare_s_;
 };
 
@@ -155,6 +167,7 @@ std::size_t peak_row(const std::vector<std::vector<double>>& rows) {
 
 bplbm_test::Run Hydrofrac::prepared_;
 std::string Hydrofrac::sample_;
+std::string Hydrofrac::solid_sample_;
 double Hydrofrac::prepare_s_ = 0.0;
 
 TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
@@ -162,12 +175,13 @@ TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
   // sample_packing area_fraction A contact_number Z grains N bonds B locked_in_ratio L
   const std::vector<double> v = numbers_after(prepared_.text, "sample_packing");
   ASSERT_EQ(v.size(), 5u) << tail(prepared_.text);
-  // Dense random 2D packings of polydisperse discs: area fraction 0.80-0.84 (jammed), mean
-  // contact number 3-4 (isostatic 3 with friction, 4 without); locked-in stress < 5%.
+  // Compacted without friction: a jammed random 2D packing of polydisperse discs, area fraction
+  // 0.84 (O'Hern et al. 2003) and mean contact number 4 (isostatic without friction; the bonds
+  // also join pairs within the bonding tolerance); locked-in stress < 5%.
   EXPECT_TRUE(
-      bplbm::report_absolute("sample_packing", "area_fraction", v[0], 0.82, 0.02, prepare_s_));
+      bplbm::report_absolute("sample_packing", "area_fraction", v[0], 0.84, 0.02, prepare_s_));
   EXPECT_TRUE(
-      bplbm::report_absolute("sample_packing", "contact_number", v[1], 3.5, 0.5, prepare_s_));
+      bplbm::report_absolute("sample_packing", "contact_number", v[1], 4.0, 0.5, prepare_s_));
   // Isotropy: a random isotropic fabric of N bonds has an anisotropy of about sqrt(2 / N) (0.05
   // for the ~900 bonds of the quick sample).
   EXPECT_TRUE(bplbm::report_absolute("sample_packing", "fabric_anisotropy",
@@ -177,6 +191,93 @@ TEST_F(Hydrofrac, SamplePackingIsDenseAndUnloaded) {
       bplbm::report_absolute("sample_packing", "locked_in_ratio", v[4], 0.0, 0.05, prepare_s_));
 }
 
+// Stress boundary: the bonded sample before the borehole is carved, confined (in.hydrofrac -var
+// t_inject 0) with principal axes along x and y and rotated; the Love-Weber mean stress (compute
+// stress/atom) of the grains between 2 d_large and 0.7 R is the applied stress within 5% of the
+// largest applied component, per component.
+TEST_F(Hydrofrac, StressBoundaryHoldsTheInterior) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  struct Load {
+    const char* name;
+    const char *xx, *yy, *xy;
+  };
+  for (const Load& load :
+       {Load{"aligned", "-400", "-200", "0"}, Load{"rotated", "-300", "-300", "-100"}}) {
+    const bplbm::Stopwatch clock;
+    const bplbm_test::Vars vars = quick_with({{"sample", solid_sample_},
+                                              {"t_inject", "0"},
+                                              {"sigma_xx", load.xx},
+                                              {"sigma_yy", load.yy},
+                                              {"sigma_xy", load.xy}});
+    const auto run = run_bplbm(std::string("solid_") + load.name, kExample + "/in.hydrofrac", vars);
+    ASSERT_EQ(run.status, 0) << tail(run.text);
+    // applied xx yy xy measured xx yy xy
+    const std::vector<double> v = numbers_after(run.text, "hydrofrac_confined applied");
+    ASSERT_GE(v.size(), 6u) << tail(run.text);
+    // relative to the component, or to the largest component for one applied as zero
+    const double scale = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+    const char* component[3] = {"xx", "yy", "xy"};
+    for (int c = 0; c < 3; ++c) {
+      const double reference = v[c] != 0.0 ? std::fabs(v[c]) : scale;
+      EXPECT_TRUE(bplbm::report_error(
+          "hydrofrac_stress_boundary", std::string("interior_mean_stress_") + component[c],
+          v[3 + c], v[c], "rel_error", std::fabs(v[3 + c] - v[c]) / reference, 0.05,
+          clock.seconds(),
+          bplbm::JsonLine()
+              .add("load", load.name)
+              .add("error_over", v[c] != 0.0 ? "the component" : "the largest applied component")
+              .add("region", "2 d_large < r < 0.7 R of the sample without borehole")));
+    }
+  }
+}
+
+// Strength: the Brazilian tensile strength of the sample before the borehole is carved
+// (in.hydrofrac -var brazilian 1: the same bonds) next to the breakdown pressure without
+// confinement, reported (the elastic borehole limits: P_b = T for a non-penetrating fluid, Hubbert
+// & Willis 1957).
+TEST_F(Hydrofrac, StrengthBrazilianAndUnconfinedBreakdown) {
+  ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
+  const bplbm::Stopwatch clock;
+  const auto disc = run_bplbm("brazilian", kExample + "/in.hydrofrac",
+                              quick_with({{"sample", solid_sample_}, {"brazilian", "1"}}));
+  ASSERT_EQ(disc.status, 0) << tail(disc.text);
+  // peak_load F diameter D tensile_strength T broken N broken_at_peak M angle A anisotropy B
+  const std::vector<double> b = numbers_after(disc.text, "hydrofrac_brazilian peak_load");
+  ASSERT_EQ(b.size(), 7u) << tail(disc.text);
+  const double tensile_strength = b[2];
+  EXPECT_GT(b[3], 20) << "the disc did not fail";
+  EXPECT_GT(b[3], b[4]) << "the peak load is not before the failure";
+  const auto unconfined = fracture("unconfined", {{"sigma_xx", "0"}, {"sigma_yy", "0"}});
+  ASSERT_EQ(unconfined.status, 0) << tail(unconfined.text);
+  const auto rows = read_table(unconfined.dir + "/breaks.txt");
+  ASSERT_GT(rows.size(), 10u);
+  const std::size_t peak = peak_row(rows);
+  EXPECT_LT(peak + 1, rows.size()) << "no breakdown peak before the end of the injection";
+  const double breakdown = rows[peak][kPressure];
+  const double w = clock.seconds();
+  const auto reported = [&](const char* quantity, double value) {
+    bplbm::JsonLine()
+        .add("case", "hydrofrac_strength")
+        .add("quantity", quantity)
+        .add("value", value)
+        .add("wall_s", w)
+        .add("source", "quick sample, reported")
+        .emit();
+  };
+  reported("brazilian_tensile_strength", tensile_strength);
+  reported("unconfined_breakdown_pressure", breakdown);
+  reported("breakdown_over_tensile_strength", breakdown / tensile_strength);
+  bplbm::JsonLine()
+      .add("case", "hydrofrac_strength")
+      .add("quantity", "brazilian_crack_angle_deg")
+      .add("value", b[5])
+      .add("anisotropy", b[6])
+      .add("broken", b[3])
+      .add("wall_s", w)
+      .add("source", "the split of the disc, along the loading axis y (90 degrees)")
+      .emit();
+}
+
 // sigma_xx = 2 sigma_yy (compression): breakdown, and the crack runs along x.
 TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
@@ -184,8 +285,9 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
   const auto& run = aniso_x(1);
   ASSERT_EQ(run.status, 0) << tail(run.text);
   // Stress boundary: Love-Weber mean stress (compute stress/atom) of the whole confined sample over
-  // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (the
-  // interior measure, reported).
+  // the boundary polygon (asserted, 5%), and over an annulus between borehole and 0.7 R (reported:
+  // in a hollow disc of finite size the annulus carries more than the far field, see
+  // StressBoundaryHoldsTheInterior for the judged interior check).
   const std::vector<double> whole = numbers_after(run.text, "hydrofrac_confined_whole measured");
   const std::vector<double> annulus = numbers_after(run.text, "hydrofrac_confined applied");
   ASSERT_EQ(whole.size(), 3u) << tail(run.text);
@@ -195,8 +297,9 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
     EXPECT_TRUE(bplbm::report_relative("hydrofrac_stress_boundary",
                                        std::string("sample_mean_stress_") + axis[c], whole[c],
                                        annulus[c], 0.05, clock.seconds()));
-    // Reported, not judged: around the borehole the stress concentrates (Kirsch), so the
-    // annulus does not carry the far-field stress.
+    // Reported, not judged: the elastic hollow disc with a / R = 0.3 carries -226 / -103 in this
+    // annulus under -200 / -100 (the mean of the whole body is sigma / (1 - a^2 / R^2)), more
+    // where the cut grains of the borehole wall carry less.
     bplbm::JsonLine()
         .add("case", "hydrofrac_stress_boundary")
         .add("quantity", std::string("annulus_mean_stress_") + axis[c])
@@ -204,7 +307,7 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
         .add("reference", annulus[c])
         .add("rel_error", std::fabs(annulus[3 + c] - annulus[c]) / std::fabs(annulus[c]))
         .add("wall_s", clock.seconds())
-        .add("source", "annulus from the borehole to 0.7 R: the Kirsch concentration, reported")
+        .add("source", "annulus from the borehole to 0.7 R of the hollow disc, reported")
         .emit();
   }
   const auto rows = read_table(run.dir + "/breaks.txt");
@@ -249,7 +352,7 @@ TEST_F(Hydrofrac, BreakdownAndOrientationAlongX) {
 TEST_F(Hydrofrac, OrientationAlongYWithStressesSwapped) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
   const bplbm::Stopwatch clock;
-  const auto run = fracture("aniso_y", {{"sigma_xx", "-100"}, {"sigma_yy", "-200"}});
+  const auto run = fracture("aniso_y", {{"sigma_xx", "-200"}, {"sigma_yy", "-400"}});
   ASSERT_EQ(run.status, 0) << tail(run.text);
   const Orientation o = crack_orientation(run.text);
   ASSERT_GT(o.cracks, 5);
@@ -260,6 +363,41 @@ TEST_F(Hydrofrac, OrientationAlongYWithStressesSwapped) {
                                          .add("angle_deg", o.angle_deg)
                                          .add("cracks", o.cracks)
                                          .add("anisotropy", o.anisotropy)));
+}
+
+// Robustness: two more packings (seeds of in.prepare), each fractured under sigma_xx = 2 sigma_yy
+// and with the stresses swapped: the crack axis within 20 degrees of the larger compression on
+// every one.
+TEST_F(Hydrofrac, OrientationOnOtherPackings) {
+  struct Seeds {
+    const char *packing, *sizes;
+  };
+  for (const Seeds& seeds : {Seeds{"49979687", "67867967"}, Seeds{"86028121", "104395301"}}) {
+    const bplbm::Stopwatch clock;
+    const std::string name = std::string("seed_") + seeds.packing;
+    const auto prepared =
+        run_bplbm(name, kExample + "/in.prepare",
+                  {{"n_grains", "600"}, {"seed", seeds.packing}, {"seed_types", seeds.sizes}});
+    ASSERT_EQ(prepared.status, 0) << tail(prepared.text);
+    for (const bool along_x : {true, false}) {
+      const auto run = run_bplbm(name + (along_x ? "_x" : "_y"), kExample + "/in.hydrofrac",
+                                 quick_with({{"sample", prepared.dir + "/sample.restart"},
+                                             {"sigma_xx", along_x ? "-400" : "-200"},
+                                             {"sigma_yy", along_x ? "-200" : "-400"}}));
+      ASSERT_EQ(run.status, 0) << tail(run.text);
+      const Orientation o = crack_orientation(run.text);
+      ASSERT_GT(o.cracks, 5);
+      EXPECT_TRUE(bplbm::report_absolute(
+          along_x ? "hydrofrac_orientation_x" : "hydrofrac_orientation_y",
+          along_x ? "crack_angle_deg" : "crack_angle_from_y_deg",
+          axis_difference(o.angle_deg, along_x ? 0.0 : 90.0), 0.0, 20.0, clock.seconds(),
+          bplbm::JsonLine()
+              .add("seed", seeds.packing)
+              .add("angle_deg", o.angle_deg)
+              .add("cracks", o.cracks)
+              .add("anisotropy", o.anisotropy)));
+    }
+  }
 }
 
 // The same case on 2 ranks: breakdown pressure within 2%, broken bonds within 5%, crack axis
