@@ -4,7 +4,8 @@
 # runs the quick fracturing case (in.hydrofrac) on 1 rank with one thread and on 2 ranks, and
 # prints JSON lines:
 #   hydrofrac_quick   loop time and fix lb/imb's time split of the 1-rank run; pass: mapping +
-#                     exchange <= 15% of the fix's time (the coupling-cost target)
+#                     exchange <= 15% of the fix's time (the coupling-cost target); also the
+#                     loop against the loop less mapping and exchange (target 1.5)
 #   hydrofrac_2ranks  speed-up of the 2-rank run's loop time over the 1-rank run (target 1.6)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -43,12 +44,19 @@ awk -v loop1="$(loop_time one)" -v loop2="$(loop_time two)" '
     split(substr(line, 27), v, " "); seconds[name] = v[1]; order[++n] = name
     if (name == "run (wall)") in_split = 0
     next }
+  /^  mapping: / { grains_mapped = $2; kept_percent = $11; sub(/%/, "", kept_percent) }
   END {
     fix = seconds["fix lb/imb total"]
     coupling = seconds["mapping grains"] + seconds["exchange with DEM"]
     share = (fix > 0) ? coupling / fix : 0
     printf "{\"case\":\"hydrofrac_quick\",\"quantity\":\"mapping_exchange_share_of_fix\",\"value\":%.4f,\"target\":0.15,\"pass\":%s,\"loop_s\":%s", share, (share <= 0.15 ? "true" : "false"), loop1
     for (k = 1; k <= n; ++k) { key = order[k]; gsub(/[^a-zA-Z0-9]+/, "_", key); printf ",\"%s_s\":%s", key, seconds[order[k]] }
+    # The coupled step against the same steps with the coverage held fixed (the loop less
+    # mapping and exchange): the fluid sweeps, the sources and the DEM steps they span.
+    fixed = loop1 - coupling
+    ratio = (fixed > 0) ? loop1 / fixed : 0
+    printf ",\"coupled_step_over_fixed_coverage\":%.3f,\"coupled_step_target\":1.5,\"coupled_step_pass\":%s", ratio, (ratio > 0 && ratio <= 1.5 ? "true" : "false")
+    printf ",\"grains_mapped_per_lb_step\":%s,\"lb_steps_keeping_every_pack_percent\":%s", grains_mapped, kept_percent
     printf ",\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"600-grain sample, q 1e-3, 1 rank, 1 thread; the split of the last run of in.hydrofrac (injection)\"}\n"
     speedup = (loop2 > 0) ? loop1 / loop2 : 0
     printf "{\"case\":\"hydrofrac_2ranks\",\"quantity\":\"speedup_2_over_1_rank\",\"value\":%.3f,\"target\":1.6,\"pass\":%s,\"loop_1rank_s\":%s,\"loop_2ranks_s\":%s,\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"the quick case on 1 and 2 ranks, one thread each (the default example is larger)\"}\n", speedup, (speedup >= 1.6 ? "true" : "false"), loop1, loop2

@@ -434,7 +434,7 @@ TEST_F(Hydrofrac, TwoRanksAgreeWithOne) {
 
 // in.hydrofrac maps a grain again once it has moved 0.05 cells (fix lb/imb remap_tolerance; in
 // between only the velocities in its packs are refreshed): against mapping every grain at every
-// step, the breakdown pressure moves by 6.5e-4 of itself (bound 2e-3), the broken bonds and the
+// step, the breakdown pressure moves by 9.4e-4 of itself (bound 2e-3), the broken bonds and the
 // crack axis stay (5%, 1 degree).
 TEST_F(Hydrofrac, RemapToleranceBoundsTheChange) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
