@@ -25,3 +25,5 @@ foreach(study accuracy_vs_time stability)
   target_include_directories(${study} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_link_libraries(${study} PRIVATE lbm bplbm_flags)
 endforeach()
+# accuracy_vs_time's Sangani-Acrivos case is the set-up of tests/imb (imb_test_support.hpp).
+target_include_directories(accuracy_vs_time PRIVATE ${PROJECT_SOURCE_DIR}/tests/imb)

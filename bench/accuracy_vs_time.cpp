@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "bench_options.hpp"
+#include "imb_test_support.hpp"
 #include "json_line.hpp"
 #include "lbm/imb/immersed_boundary.hpp"
 #include "lbm/io/atomic_file.hpp"
@@ -212,6 +213,111 @@ Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
   return s;
 }
 
+// Faxen's wall correction for a cylinder moving midway between two plane walls W diameters apart
+// at low Reynolds number: drag per length F = 4 pi mu U K (examples/validation/
+// settling_disc_faxen/in.settling_disc; W = 4: K = 1.7534).
+double faxen_k(double w) {
+  return 1 / (std::log(w) - 0.9175 + 1.7244 / std::pow(w, 2) - 1.7302 / std::pow(w, 4) +
+              2.4056 / std::pow(w, 6) - 4.5913 / std::pow(w, 8));
+}
+
+// The settling disc of examples/validation/settling_disc_faxen (W = 4) at its terminal velocity,
+// seen from the disc: a fixed IMB disc of `cells_per_diameter` midway between walls moving at -U
+// (along y), the fluid entering at -U through the upper face and leaving at the reference
+// pressure through the lower one, 1.5 W upstream and downstream (the Stokes disturbance of a
+// channel decays as exp(-4.2 |y| / width)); Re = U D / nu = 0.01. The error is that of the drag
+// factor K = F / (4 pi mu U) against Faxen's, the terminal velocity's at a given weight within
+// round-off of it. Steady state: consecutive means of K over acoustic periods of the channel
+// length differ by < 1e-4.
+Sample settling_disc(int cells_per_diameter, lbm::imb::Weighting weighting,
+                     lbm::CollisionModel model) {
+  constexpr double width_over_d = 4, tau = 1.1, reynolds = 0.01, steady_change = 1e-4;
+  constexpr int max_periods = 200;
+  const int nx = int(width_over_d) * cells_per_diameter, ny = 3 * nx;
+  lbm::FluidConfig config;
+  config.tau = tau;
+  config.collision = model;
+  const double nu = config.viscosity(), u = reynolds * nu / cells_per_diameter;
+  bplbm::Stopwatch clock;
+  lbm::Solver<lbm::D2Q9> fluid({nx, ny, 1}, config);
+  fluid.set_face(lbm::Face::xlo, lbm::FaceSpec::wall({0, -u, 0}));
+  fluid.set_face(lbm::Face::xhi, lbm::FaceSpec::wall({0, -u, 0}));
+  fluid.set_face(lbm::Face::yhi, lbm::FaceSpec::inflow({0, -u, 0}));
+  fluid.set_face(lbm::Face::ylo, lbm::FaceSpec::pressure(1.0));
+  fluid.initialize_uniform(1.0, {0, -u, 0});
+  lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, weighting);
+  lbm::imb::Particle disc;
+  disc.id = 1;
+  disc.centre = {0.5 * (nx - 1), 0.5 * (ny - 1), 0};
+  disc.radius = 0.5 * cells_per_diameter;
+  imb.set_particles({disc});
+  const long period = std::lround(4.0 * ny / std::sqrt(lbm::D2Q9::cs2));
+  double k = 0;
+  long steps = 0;
+  try {
+    for (int p = 1; p <= max_periods; ++p) {
+      double force = 0;
+      for (long step = 0; step < period; ++step) {
+        fluid.step();
+        force -= imb.loads()[0].force[1];
+      }
+      steps += period;
+      const double previous = k;
+      k = force / period / (4 * pi * nu * u);  // rho = 1: mu = nu
+      if (p > 1 && std::fabs(k - previous) <= steady_change * std::fabs(k)) break;
+    }
+  } catch (const lbm::InstabilityError& e) {
+    std::printf("settling_disc N=%d: %s\n", cells_per_diameter, e.what());
+    k = std::nan("");
+  }
+  const double k_reference = faxen_k(width_over_d);
+  Sample s;
+  s.flow = "settling_disc_w4";
+  s.collision = name(model);
+  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
+  s.tau = tau;
+  s.n = cells_per_diameter;
+  s.steps = steps;
+  s.cell_updates = double(nx) * ny * double(steps);
+  s.seconds = clock.seconds();
+  s.error = std::fabs(k - k_reference) / k_reference;
+  return s;
+}
+
+// The square array of cylinders at solid fraction c (Sangani & Acrivos 1982; the set-up of
+// tests/imb/imb_periodic_test.cpp, tau 1) with about `cells_per_diameter`: the relative error of
+// the Stokes drag F / (mu U).
+Sample sangani_acrivos(double c, double reference, int cells_per_diameter,
+                       lbm::imb::Weighting weighting, lbm::CollisionModel model) {
+  lbm::FluidConfig config;
+  config.tau = 1.0;
+  config.collision = model;
+  const int cells = int(std::lround(cells_per_diameter / (2 * std::sqrt(c / pi))));
+  bplbm::Stopwatch clock;
+  double drag = std::nan("");
+  long steps = 0;
+  try {
+    const auto result = imb_test::square_array_drag(c, cells, config, weighting, reference);
+    drag = result.drag;
+    steps = result.steps;
+  } catch (const lbm::InstabilityError& e) {
+    std::printf("sangani_acrivos N=%d: %s\n", cells_per_diameter, e.what());
+  }
+  char flow[32];
+  std::snprintf(flow, sizeof flow, "sangani_acrivos_c%g", c);
+  Sample s;
+  s.flow = flow;
+  s.collision = name(model);
+  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
+  s.tau = config.tau;
+  s.n = cells_per_diameter;
+  s.steps = steps;
+  s.cell_updates = double(cells) * cells * double(steps);
+  s.seconds = clock.seconds();
+  s.error = std::fabs(drag - reference) / reference;
+  return s;
+}
+
 // The cheapest sample (least wall time) of `flow` whose error is at most `target`, or null.
 const Sample* cheapest(const std::vector<Sample>& samples, const std::string& flow, double target) {
   const Sample* best = nullptr;
@@ -263,6 +369,18 @@ int main(int argc, char** argv) {
     for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt})
       for (int n : n_cylinder) report(schaefer_turek(n, weighting, model));
 
+  // Discs with radius_scale 1 (the fluid sees the whole grain), 8-40 cells per diameter.
+  const std::vector<int> n_disc = options.quick ? std::vector<int>{8, 12, 16, 24}
+                                                : std::vector<int>{8, 12, 16, 24, 32, 40};
+  for (auto weighting : {lbm::imb::Weighting::fraction, lbm::imb::Weighting::noble_torczynski})
+    for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt}) {
+      for (int n : n_disc) report(settling_disc(n, weighting, model));
+      // Sangani & Acrivos (1982), table 1: F / (mu U) = 24.83 (c = 0.1), 51.53 (c = 0.2).
+      for (int n : n_disc) report(sangani_acrivos(0.2, 51.53, n, weighting, model));
+      if (!options.quick)
+        for (int n : n_disc) report(sangani_acrivos(0.1, 24.83, n, weighting, model));
+    }
+
   std::ostringstream csv;
   csv << "flow,collision,variant,tau,n,steps,cell_updates,wall_s,mlups,error\n";
   for (const Sample& s : samples) {
@@ -276,16 +394,26 @@ int main(int argc, char** argv) {
   lbm::io::write_file_atomically(path, csv.str());
   std::printf("accuracy_vs_time: %zu runs -> %s\n", samples.size(), path.c_str());
 
-  for (const char* flow : {"taylor_green_2d", "abc_3d", "schaefer_turek_2d1"}) {
-    const Sample* one = cheapest(samples, flow, 0.01);
-    const bool drag = std::string(flow) == "schaefer_turek_2d1";
+  struct Case {
+    const char *flow, *key, *quantity;
+  };
+  std::vector<Case> cases = {
+      {"taylor_green_2d", "pareto_taylor_green", "wall_s_to_1pct_l2_error"},
+      {"abc_3d", "pareto_taylor_green", "wall_s_to_1pct_l2_error"},
+      {"schaefer_turek_2d1", "pareto_schaefer_turek", "wall_s_to_1pct_cd_error"},
+      {"settling_disc_w4", "pareto_settling_disc", "wall_s_to_1pct_drag_error"},
+      {"sangani_acrivos_c0.2", "pareto_sangani_acrivos", "wall_s_to_1pct_drag_error"}};
+  if (!options.quick)
+    cases.push_back({"sangani_acrivos_c0.1", "pareto_sangani_acrivos", "wall_s_to_1pct_drag_error"});
+  for (const Case& c : cases) {
+    const Sample* one = cheapest(samples, c.flow, 0.01);
     bplbm::JsonLine line;
-    line.add("case", drag ? "pareto_schaefer_turek" : "pareto_taylor_green")
-        .add("flow", flow)
-        .add("quantity", drag ? "wall_s_to_1pct_cd_error" : "wall_s_to_1pct_l2_error")
+    line.add("case", c.key)
+        .add("flow", c.flow)
+        .add("quantity", c.quantity)
         .add("value", one ? one->seconds : std::nan(""));
     add_cheapest(line, "1pct", one);
-    add_cheapest(line, "5pct", cheapest(samples, flow, 0.05));
+    add_cheapest(line, "5pct", cheapest(samples, c.flow, 0.05));
     line.add("threads", options.threads)
         .add("command",
              std::string("bench/accuracy_vs_time.sh") + (options.quick ? " --quick" : ""))

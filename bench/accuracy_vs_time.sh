@@ -1,4 +1,110 @@
 #!/usr/bin/env bash
-# bench/accuracy_vs_time.sh [--quick] [--out DIR] [--threads T] [--bin DIR]: runs build/bench/accuracy_vs_time
-# and plots it (bench/study.sh; BENCHMARKS.md).
-exec "$(dirname "${BASH_SOURCE[0]}")/study.sh" accuracy_vs_time "$@"
+# bench/accuracy_vs_time.sh [--quick] [--out DIR] [--threads T] [--bin DIR] [--bplbm BIN]: run
+# time against error (BENCHMARKS.md, "Run time against error").
+#  1. The quick hydraulic-fracture case of tests/hydrofrac (examples/hydraulic_fracture, 600
+#     grains, sigma_xx = 2 sigma_yy) through BIN (default build/bplbm), one rank, one thread:
+#     breakdown pressure and crack angle against the lattice spacing dx (tau fixed: dt ~ dx^2,
+#     DEM step = LB step) and against the LB-to-DEM step ratio N = dt_lb / dt_dem (dx and DEM
+#     step fixed), each against the finest run of its sweep. Writes
+#     DIR/accuracy_vs_time_hydrofrac.csv and the JSON lines pareto_hydrofrac_dx (field `sweep`).
+#  2. build/bench/accuracy_vs_time (the library-level cases) and the plots (bench/study.sh).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+out="$root/build/studies" bplbm="$root/build/bplbm" quick=0 study_args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1; study_args+=(--quick); shift ;;
+    --out) out=${2:?--out needs a directory}; study_args+=(--out "$out"); shift 2 ;;
+    --threads | --bin) study_args+=("$1" "${2:?$1 needs a value}"); shift 2 ;;
+    --bplbm) bplbm=${2:?--bplbm needs the bplbm executable}; shift 2 ;;
+    *) echo "accuracy_vs_time.sh: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+[ -x "$bplbm" ] || { echo "accuracy_vs_time.sh: $bplbm not built (cmake --build build --target bplbm)" >&2; exit 2; }
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+example="$root/examples/hydraulic_fracture"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMP_NUM_THREADS=1
+
+# The sample's box is a whole number of 8e-4 m (dx_fluid 4e-4 on either side of 0), so that every
+# dx = 8e-4 / m below divides it.
+(cd "$work" && "$bplbm" -in "$example/in.prepare" -var n_grains 600 -var dx_fluid 4.0e-4 -log none \
+   > prepare.txt 2>&1) || { tail -n 20 "$work/prepare.txt" >&2; exit 1; }
+
+d_medium=1.3e-3 dt_default=2.0e-5 dx_default=2.0e-4
+csv="$work/hydrofrac.csv"
+echo "sweep,dx,cells_per_diameter,dt_dem,dt_lb,ratio,tau,wall_s,p_peak,peak_density_deviation,t_peak,angle_deg,broken" > "$csv"
+# fracture SWEEP DX DT_DEM RATIO: one quick-case run; appends its row (p_peak and the crack
+# angle from in.hydrofrac's closing line "hydrofrac_cracks broken N ... angle A ... peak P t_peak T").
+fracture() {
+  local sweep=$1 dx=$2 dt_dem=$3 ratio=$4 dir dt_lb start
+  dt_lb=$(awk -v d="$dt_dem" -v n="$ratio" 'BEGIN { printf "%.6g", d * n }')
+  dir="$work/${sweep}_${dx}_${ratio}"
+  mkdir -p "$dir"
+  start=$EPOCHREALTIME
+  (cd "$dir" && "$bplbm" -in "$example/in.hydrofrac" -var sample "$work/sample.restart" \
+     -var q 1.0e-3 -var t_confine 0.04 -var t_inject 0.04 -var out_every 100000 \
+     -var sigma_xx -200 -var sigma_yy -100 -var dx "$dx" -var dt_dem "$dt_dem" -var dt_lb "$dt_lb" \
+     -log none > screen.txt 2>&1) || { tail -n 20 "$dir/screen.txt" >&2; exit 1; }
+  awk -v sweep="$sweep" -v dx="$dx" -v dt="$dt_dem" -v dtl="$dt_lb" -v n="$ratio" -v d="$d_medium" \
+      -v wall="$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')" '
+    /^hydrofrac groups:/ { tau = $NF; rho_cs2 = $(NF - 2) }
+    /^hydrofrac_cracks/ { for (k = 2; k < NF; k += 2) v[$k] = $(k + 1) }
+    END { printf "%s,%g,%.4g,%g,%g,%d,%.4g,%.3f,%.6g,%.4g,%.6g,%.4g,%d\n", sweep, dx, d / dx, dt, dtl, n,
+                 tau, wall, v["peak"], v["peak"] / rho_cs2, v["t_peak"], v["angle"], v["broken"] }' "$dir/screen.txt" | tee -a "$csv"
+}
+# dx sweep at tau 2 (the example's): dt = 2e-5 (dx / 2e-4)^2, finest last.
+dxs=(2.0e-4 1.6e-4 1.3333333333333e-4)
+[ $quick -eq 1 ] || dxs+=(1.0e-4 8.0e-5)
+for dx in "${dxs[@]}"; do
+  fracture dx "$dx" "$(awk -v dx="$dx" -v t="$dt_default" -v d0="$dx_default" 'BEGIN { printf "%.6g", t * (dx / d0)^2 }')" 1
+done
+# step ratio at dx 2e-4 and a DEM step of 2.5e-6: dt_lb = N dt_dem (N = 8: the example's dt_lb,
+# tau 2; N = 1: tau 0.6875), finest last.
+ratios=(8 4 2)
+[ $quick -eq 1 ] || ratios+=(1)
+for n in "${ratios[@]}"; do fracture step_ratio "$dx_default" 2.5e-6 "$n"; done
+
+# Errors against the finest run of each sweep (its last row): relative breakdown pressure,
+# crack angle difference in degrees (axes: modulo 180).
+awk -F, -v OFS=, 'NR == 1 { print $0, "p_error", "angle_error_deg"; next }
+  { row[NR] = $0; sweep[NR] = $1; p[NR] = $9; a[NR] = $12; last[$1] = NR }
+  END { for (k = 2; k <= NR; ++k) { f = last[sweep[k]]
+          e = (p[k] - p[f]) / p[f]; if (e < 0) e = -e
+          d = (a[k] - a[f]) % 180; if (d < 0) d = -d; if (d > 90) d = 180 - d
+          print row[k], e, d } }' \
+  "$csv" > "$out/accuracy_vs_time_hydrofrac.csv.tmp"
+mv "$out/accuracy_vs_time_hydrofrac.csv.tmp" "$out/accuracy_vs_time_hydrofrac.csv"
+
+# JSON lines: per sweep the cheapest run (not the reference) whose breakdown pressure is within
+# 1% and 5% of the reference's.
+command="bench/accuracy_vs_time.sh$([ $quick -eq 1 ] && echo ' --quick')"
+awk -F, -v command="$command" '
+  NR > 1 { sweep[NR] = $1; wall[NR] = $8; p[NR] = $9; err[NR] = $14; angle[NR] = $15
+           label[NR] = $1 == "dx" ? sprintf("dx %g m (%s cells per diameter)", $2, $3) : "N " $6
+           last[$1] = NR; rows[$1] = rows[$1] " " NR }
+  function cheapest(s, target,   list, n, i, k, best) {
+    n = split(rows[s], list, " ")
+    for (i = 1; i <= n; ++i) {
+      k = list[i]
+      if (k != last[s] && err[k] <= target && (!best || wall[k] < wall[best])) best = k
+    }
+    return best
+  }
+  function add(tag, k) {
+    if (!k) return sprintf(",\"setting_%s\":\"none reached\",\"wall_s_%s\":null,\"error_%s\":null", tag, tag, tag)
+    return sprintf(",\"setting_%s\":\"%s\",\"wall_s_%s\":%s,\"error_%s\":%s,\"angle_error_deg_%s\":%s",
+                   tag, label[k], tag, wall[k], tag, err[k], tag, angle[k])
+  }
+  END {
+    for (s in last) {
+      f = last[s]; one = cheapest(s, 0.01)
+      printf "{\"case\":\"pareto_hydrofrac_dx\",\"sweep\":\"%s\",\"quantity\":\"wall_s_to_1pct_breakdown_pressure_change\",\"value\":%s", s, one ? wall[one] : "null"
+      printf "%s%s,\"reference\":\"%s\",\"reference_p_peak\":%s,\"reference_wall_s\":%s", add("1pct", one), add("5pct", cheapest(s, 0.05)), label[f], p[f], wall[f]
+      printf ",\"threads\":1,\"command\":\"%s\"}\n", command
+    }
+  }' "$out/accuracy_vs_time_hydrofrac.csv" | tee -a "${BPLBM_JSONL:-/dev/null}"
+
+exec "$root/bench/study.sh" accuracy_vs_time "${study_args[@]}"

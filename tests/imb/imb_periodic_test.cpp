@@ -60,30 +60,6 @@ TEST(ImbForceBalance, ParticleForcesEqualMinusFluidMomentumChange) {
           .add("collisions", "BGK, TRT, BGK+Smagorinsky; B1 and B2")));
 }
 
-// Dimensionless Stokes drag F / (mu U) per unit length of the square array of cylinders at
-// solid fraction c, unit cell of `cells` lattice cells, U the superficial velocity. The flow is
-// driven by a body force density g on the fluid in place of a mean pressure gradient G = g; the
-// drag of the pressure-driven problem is the IMB force plus the part of the mean gradient that
-// acts on the particle's volume, F = F_imb + g A_solid (then F = g L^2 at steady state).
-double square_array_drag(double c, int cells, double tau, Weighting weighting,
-                         double drag_estimate) {
-  FluidConfig cfg;
-  cfg.tau = tau;
-  const double mu = cfg.viscosity();
-  const double u_target = 2e-4;  // Re = U D / nu << 1
-  cfg.force = {u_target * drag_estimate * mu / (double(cells) * cells), 0, 0};
-  lbm::Solver<lbm::D2Q9> fluid({cells, cells, 1}, cfg);
-  ImmersedBoundary<lbm::D2Q9> imb(fluid, weighting);
-  const double radius = cells * std::sqrt(c / pi);
-  imb.set_particles({particle(1, {0.5 * cells - 0.5, 0.5 * cells - 0.5, 0}, radius)});
-  imb_test::run_to_steady(
-      fluid, [&] { return fluid.momentum()[0]; }, 500, 2e-6, 200000);
-  const double u_superficial = fluid.momentum()[0] / (double(cells) * cells);
-  double solid_area = 0.0;
-  for (const auto& cell : imb.coverage().cells()) solid_area += cell.fraction;
-  return (imb.loads()[0].force[0] + cfg.force[0] * solid_area) / (mu * u_superficial);
-}
-
 struct ArrayCase {
   const char* key;
   double c, reference;
@@ -99,8 +75,11 @@ TEST(ImbSanganiAcrivos, SquareArrayDragWithinThreePercent) {
   for (const ArrayCase& k : cases) {
     bplbm::Stopwatch clock;
     const double tau = 1.0;
+    FluidConfig cfg;
+    cfg.tau = tau;
     const double drag =
-        square_array_drag(k.c, k.cells, tau, Weighting::noble_torczynski, k.reference);
+        imb_test::square_array_drag(k.c, k.cells, cfg, Weighting::noble_torczynski, k.reference)
+            .drag;
     const double diameter = 2.0 * k.cells * std::sqrt(k.c / pi);
     EXPECT_TRUE(bplbm::report_relative(k.key, "F/(mu U)", drag, k.reference, 0.03, clock.seconds(),
                                        bplbm::JsonLine()

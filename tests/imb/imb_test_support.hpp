@@ -43,6 +43,34 @@ long run_to_steady(Solver& fluid, const std::function<double()>& watched, long c
   return steps;
 }
 
+// Dimensionless Stokes drag F / (mu U) per unit length of the square array of cylinders at
+// solid fraction c (Sangani & Acrivos 1982), unit cell of `cells` lattice cells, U the
+// superficial velocity; `config` gives tau and the collision model. The flow is driven by a body
+// force density g on the fluid in place of a mean pressure gradient G = g; the drag of the
+// pressure-driven problem is the IMB force plus the part of the mean gradient that acts on the
+// particle's volume, F = F_imb + g A_solid (then F = g L^2 at steady state).
+struct ArrayDrag {
+  double drag;
+  long steps;
+};
+
+inline ArrayDrag square_array_drag(double c, int cells, lbm::FluidConfig config,
+                                   lbm::imb::Weighting weighting, double drag_estimate) {
+  const double mu = config.viscosity();
+  const double u_target = 2e-4;  // Re = U D / nu << 1
+  config.force = {u_target * drag_estimate * mu / (double(cells) * cells), 0, 0};
+  lbm::Solver<lbm::D2Q9> fluid({cells, cells, 1}, config);
+  lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, weighting);
+  const double radius = cells * std::sqrt(c / pi);
+  imb.set_particles({particle(1, {0.5 * cells - 0.5, 0.5 * cells - 0.5, 0}, radius)});
+  const long steps = run_to_steady(
+      fluid, [&] { return fluid.momentum()[0]; }, 500, 2e-6, 200000);
+  const double u_superficial = fluid.momentum()[0] / (double(cells) * cells);
+  double solid_area = 0.0;
+  for (const auto& cell : imb.coverage().cells()) solid_area += cell.fraction;
+  return {(imb.loads()[0].force[0] + config.force[0] * solid_area) / (mu * u_superficial), steps};
+}
+
 }  // namespace imb_test
 
 #endif
