@@ -82,6 +82,7 @@ struct Sample {
   int n = 0;
   long steps = 0;
   double cell_updates = 0, seconds = 0, error = 0;
+  double signed_error = std::nan("");  // (value - reference) / reference, for the drag cases
   std::string setting() const {
     char t[16];
     std::snprintf(t, sizeof t, "%g", tau);
@@ -209,7 +210,8 @@ Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
   s.steps = steps;
   s.cell_updates = double(nx) * ny * double(steps);
   s.seconds = clock.seconds();
-  s.error = std::fabs(cd - cd_reference) / cd_reference;
+  s.signed_error = (cd - cd_reference) / cd_reference;
+  s.error = std::fabs(s.signed_error);
   return s;
 }
 
@@ -280,7 +282,8 @@ Sample settling_disc(int cells_per_diameter, lbm::imb::Weighting weighting,
   s.steps = steps;
   s.cell_updates = double(nx) * ny * double(steps);
   s.seconds = clock.seconds();
-  s.error = std::fabs(k - k_reference) / k_reference;
+  s.signed_error = (k - k_reference) / k_reference;
+  s.error = std::fabs(s.signed_error);
   return s;
 }
 
@@ -314,15 +317,25 @@ Sample sangani_acrivos(double c, double reference, int cells_per_diameter,
   s.steps = steps;
   s.cell_updates = double(cells) * cells * double(steps);
   s.seconds = clock.seconds();
-  s.error = std::fabs(drag - reference) / reference;
+  s.signed_error = (drag - reference) / reference;
+  s.error = std::fabs(s.signed_error);
   return s;
 }
 
-// The cheapest sample (least wall time) of `flow` whose error is at most `target`, or null.
+// The cheapest sample (least wall time) of `flow` whose error is at most `target` and stays so at
+// every finer resolution of its setting (an error that changes sign is small at one N by luck),
+// or null.
 const Sample* cheapest(const std::vector<Sample>& samples, const std::string& flow, double target) {
+  auto holds = [&](const Sample& s) {
+    for (const Sample& finer : samples)
+      if (finer.flow == flow && finer.setting() == s.setting() && finer.n >= s.n &&
+          !(finer.error <= target))
+        return false;
+    return true;
+  };
   const Sample* best = nullptr;
   for (const Sample& s : samples)
-    if (s.flow == flow && s.error <= target && (!best || s.seconds < best->seconds)) best = &s;
+    if (s.flow == flow && holds(s) && (!best || s.seconds < best->seconds)) best = &s;
   return best;
 }
 
@@ -370,8 +383,8 @@ int main(int argc, char** argv) {
       for (int n : n_cylinder) report(schaefer_turek(n, weighting, model));
 
   // Discs with radius_scale 1 (the fluid sees the whole grain), 8-40 cells per diameter.
-  const std::vector<int> n_disc = options.quick ? std::vector<int>{8, 12, 16, 24}
-                                                : std::vector<int>{8, 12, 16, 24, 32, 40};
+  const std::vector<int> n_disc =
+      options.quick ? std::vector<int>{8, 12, 16, 24} : std::vector<int>{8, 12, 16, 24, 32, 40};
   for (auto weighting : {lbm::imb::Weighting::fraction, lbm::imb::Weighting::noble_torczynski})
     for (auto model : {lbm::CollisionModel::bgk, lbm::CollisionModel::trt}) {
       for (int n : n_disc) report(settling_disc(n, weighting, model));
@@ -382,12 +395,12 @@ int main(int argc, char** argv) {
     }
 
   std::ostringstream csv;
-  csv << "flow,collision,variant,tau,n,steps,cell_updates,wall_s,mlups,error\n";
+  csv << "flow,collision,variant,tau,n,steps,cell_updates,wall_s,mlups,error,signed_error\n";
   for (const Sample& s : samples) {
     char row[256];
-    std::snprintf(row, sizeof row, "%s,%s,%s,%g,%d,%ld,%.0f,%.6g,%.4g,%.6g\n", s.flow.c_str(),
+    std::snprintf(row, sizeof row, "%s,%s,%s,%g,%d,%ld,%.0f,%.6g,%.4g,%.6g,%.6g\n", s.flow.c_str(),
                   s.collision.c_str(), s.variant.c_str(), s.tau, s.n, s.steps, s.cell_updates,
-                  s.seconds, s.cell_updates / s.seconds / 1e6, s.error);
+                  s.seconds, s.cell_updates / s.seconds / 1e6, s.error, s.signed_error);
     csv << row;
   }
   const std::string path = options.out + "/accuracy_vs_time.csv";
@@ -404,7 +417,8 @@ int main(int argc, char** argv) {
       {"settling_disc_w4", "pareto_settling_disc", "wall_s_to_1pct_drag_error"},
       {"sangani_acrivos_c0.2", "pareto_sangani_acrivos", "wall_s_to_1pct_drag_error"}};
   if (!options.quick)
-    cases.push_back({"sangani_acrivos_c0.1", "pareto_sangani_acrivos", "wall_s_to_1pct_drag_error"});
+    cases.push_back(
+        {"sangani_acrivos_c0.1", "pareto_sangani_acrivos", "wall_s_to_1pct_drag_error"});
   for (const Case& c : cases) {
     const Sample* one = cheapest(samples, c.flow, 0.01);
     bplbm::JsonLine line;

@@ -4,8 +4,8 @@
 #  1. The quick hydraulic-fracture case of tests/hydrofrac (examples/hydraulic_fracture, 600
 #     grains, sigma_xx = 2 sigma_yy) through BIN (default build/bplbm), one rank, one thread:
 #     breakdown pressure and crack angle against the lattice spacing dx (tau fixed: dt ~ dx^2,
-#     DEM step = LB step) and against the LB-to-DEM step ratio N = dt_lb / dt_dem (dx and DEM
-#     step fixed), each against the finest run of its sweep. Writes
+#     DEM step = LB step) and against the LB-to-DEM step ratio N = dt_lb / dt_dem (dx and either
+#     the DEM step or the LB step fixed), each against the finest run of its sweep. Writes
 #     DIR/accuracy_vs_time_hydrofrac.csv and the JSON lines pareto_hydrofrac_dx (field `sweep`).
 #  2. build/bench/accuracy_vs_time (the library-level cases) and the plots (bench/study.sh).
 set -euo pipefail
@@ -39,17 +39,21 @@ echo "sweep,dx,cells_per_diameter,dt_dem,dt_lb,ratio,tau,wall_s,p_peak,peak_dens
 # fracture SWEEP DX DT_DEM RATIO: one quick-case run; appends its row (p_peak and the crack
 # angle from in.hydrofrac's closing line "hydrofrac_cracks broken N ... angle A ... peak P t_peak T").
 fracture() {
-  local sweep=$1 dx=$2 dt_dem=$3 ratio=$4 dir dt_lb start
+  local sweep=$1 dx=$2 dt_dem ratio=$4 dir dt_lb start
+  dt_dem=$(awk -v d="$3" 'BEGIN { printf "%.6g", d }')
   dt_lb=$(awk -v d="$dt_dem" -v n="$ratio" 'BEGIN { printf "%.6g", d * n }')
-  dir="$work/${sweep}_${dx}_${ratio}"
-  mkdir -p "$dir"
-  start=$EPOCHREALTIME
-  (cd "$dir" && "$bplbm" -in "$example/in.hydrofrac" -var sample "$work/sample.restart" \
-     -var q 1.0e-3 -var t_confine 0.04 -var t_inject 0.04 -var out_every 100000 \
-     -var sigma_xx -200 -var sigma_yy -100 -var dx "$dx" -var dt_dem "$dt_dem" -var dt_lb "$dt_lb" \
-     -log none > screen.txt 2>&1) || { tail -n 20 "$dir/screen.txt" >&2; exit 1; }
+  dir="$work/run_${dx}_${dt_dem}_${dt_lb}"  # a run two sweeps share is run once
+  if [ ! -f "$dir/wall_s" ]; then
+    mkdir -p "$dir"
+    start=$EPOCHREALTIME
+    (cd "$dir" && "$bplbm" -in "$example/in.hydrofrac" -var sample "$work/sample.restart" \
+       -var q 1.0e-3 -var t_confine 0.04 -var t_inject 0.04 -var out_every 100000 \
+       -var sigma_xx -200 -var sigma_yy -100 -var dx "$dx" -var dt_dem "$dt_dem" -var dt_lb "$dt_lb" \
+       -log none > screen.txt 2>&1) || { tail -n 20 "$dir/screen.txt" >&2; exit 1; }
+    awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }' > "$dir/wall_s"
+  fi
   awk -v sweep="$sweep" -v dx="$dx" -v dt="$dt_dem" -v dtl="$dt_lb" -v n="$ratio" -v d="$d_medium" \
-      -v wall="$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }')" '
+      -v wall="$(cat "$dir/wall_s")" '
     /^hydrofrac groups:/ { tau = $NF; rho_cs2 = $(NF - 2) }
     /^hydrofrac_cracks/ { for (k = 2; k < NF; k += 2) v[$k] = $(k + 1) }
     END { printf "%s,%g,%.4g,%g,%g,%d,%.4g,%.3f,%.6g,%.4g,%.6g,%.4g,%d\n", sweep, dx, d / dx, dt, dtl, n,
@@ -61,11 +65,16 @@ dxs=(2.0e-4 1.6e-4 1.3333333333333e-4)
 for dx in "${dxs[@]}"; do
   fracture dx "$dx" "$(awk -v dx="$dx" -v t="$dt_default" -v d0="$dx_default" 'BEGIN { printf "%.6g", t * (dx / d0)^2 }')" 1
 done
-# step ratio at dx 2e-4 and a DEM step of 2.5e-6: dt_lb = N dt_dem (N = 8: the example's dt_lb,
-# tau 2; N = 1: tau 0.6875), finest last.
+# LB/DEM step ratio N at dx 2e-4, finest last:
+#  lb_step: the DEM step 2.5e-6 fixed, dt_lb = N dt_dem (N = 8: the example's dt_lb, tau 2;
+#           N = 1: tau 0.6875);
+#  dem_step: the example's LB step 2e-5 (tau 2) fixed, dt_dem = dt_lb / N.
 ratios=(8 4 2)
 [ $quick -eq 1 ] || ratios+=(1)
-for n in "${ratios[@]}"; do fracture step_ratio "$dx_default" 2.5e-6 "$n"; done
+for n in "${ratios[@]}"; do fracture lb_step "$dx_default" 2.5e-6 "$n"; done
+for n in 1 2 $([ $quick -eq 1 ] || echo 4) 8; do
+  fracture dem_step "$dx_default" "$(awk -v n="$n" -v t="$dt_default" 'BEGIN { printf "%.6g", t / n }')" "$n"
+done
 
 # Errors against the finest run of each sweep (its last row): relative breakdown pressure,
 # crack angle difference in degrees (axes: modulo 180).
@@ -79,17 +88,20 @@ awk -F, -v OFS=, 'NR == 1 { print $0, "p_error", "angle_error_deg"; next }
 mv "$out/accuracy_vs_time_hydrofrac.csv.tmp" "$out/accuracy_vs_time_hydrofrac.csv"
 
 # JSON lines: per sweep the cheapest run (not the reference) whose breakdown pressure is within
-# 1% and 5% of the reference's.
+# 1% and 5% of the reference's, as are those of all its finer runs.
 command="bench/accuracy_vs_time.sh$([ $quick -eq 1 ] && echo ' --quick')"
 awk -F, -v command="$command" '
   NR > 1 { sweep[NR] = $1; wall[NR] = $8; p[NR] = $9; err[NR] = $14; angle[NR] = $15
            label[NR] = $1 == "dx" ? sprintf("dx %g m (%s cells per diameter)", $2, $3) : "N " $6
            last[$1] = NR; rows[$1] = rows[$1] " " NR }
-  function cheapest(s, target,   list, n, i, k, best) {
+  # the cheapest run within target whose finer runs (later in the sweep) all are too
+  function cheapest(s, target,   list, n, i, j, k, best, holds) {
     n = split(rows[s], list, " ")
-    for (i = 1; i <= n; ++i) {
+    for (i = 1; i < n; ++i) {
+      holds = 1
+      for (j = i; j < n; ++j) if (err[list[j]] > target) holds = 0
       k = list[i]
-      if (k != last[s] && err[k] <= target && (!best || wall[k] < wall[best])) best = k
+      if (holds && (!best || wall[k] < wall[best])) best = k
     }
     return best
   }

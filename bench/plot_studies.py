@@ -2,6 +2,8 @@
 """Plots and Markdown tables of the study benchmarks from their CSV files.
 
   plot_studies.py accuracy_vs_time DIR   DIR/accuracy_vs_time.csv -> accuracy_vs_time.png, .md
+                                         (and _discs.png, .md); DIR/accuracy_vs_time_hydrofrac.csv
+                                         -> accuracy_vs_time_hydrofrac.png, .md
   plot_studies.py stability DIR          DIR/stability.csv, stability_runs.csv -> stability.png, .md
 
 Needs python3-matplotlib (scripts/install_deps.sh).
@@ -104,6 +106,134 @@ def accuracy(out):
     print(f"plot_studies: {out}/accuracy_vs_time.png, {out}/accuracy_vs_time.md")
 
 
+DISC_TITLES = {"settling_disc_w4": "disc between walls W = 4 (Faxen; D2Q9, IMB, tau 1.1)",
+               "sangani_acrivos_c0.2": "square array c = 0.2 (Sangani-Acrivos; IMB, tau 1)",
+               "sangani_acrivos_c0.1": "square array c = 0.1 (Sangani-Acrivos; IMB, tau 1)"}
+HYDROFRAC_SWEEPS = {"dx": "lattice spacing (tau 2, dt ~ dx^2, DEM step = LB step)",
+                    "lb_step": "LB step N DEM steps (dx 2e-4 m, DEM step 2.5e-6 s)",
+                    "dem_step": "DEM step = LB step / N (dx 2e-4 m, LB step 2e-5 s, tau 2)"}
+
+
+def cheapest_holding(rows, target):
+    """The cheapest run whose error is within target at its N and at every finer N of its
+    setting (an error that changes sign is small at one N by luck)."""
+    def holds(r):
+        return all(float(f["error"]) <= target for f in rows  # nan: never
+                   if setting(f) == setting(r) and int(f["n"]) >= int(r["n"]))
+    hits = [r for r in rows if holds(r)]
+    return min(hits, key=lambda r: float(r["wall_s"])) if hits else None
+
+
+def disc_flows(out):
+    """The IMB disc cases of accuracy_vs_time.csv: accuracy_vs_time_discs.png, .md."""
+    rows = read(f"{out}/accuracy_vs_time.csv")
+    flows = [f for f in DISC_TITLES if any(r["flow"] == f for r in rows)]
+    fig, axes = plt.subplots(1, len(flows), figsize=(5.6 * len(flows), 4.6), squeeze=False)
+    md = ["| flow | target error | cheapest setting (within it at every finer N) | N | steps "
+          "| wall s | error |", "|---|---|---|---|---|---|---|"]
+    signed = ["| flow | setting | " + " | ".join(f"N={n}" for n in sorted(
+        {int(r["n"]) for r in rows if r["flow"] in DISC_TITLES})) + " |"]
+    signed.append("|---|---|" + "---|" * (signed[0].count("|") - 3))
+    for ax, flow in zip(axes[0], flows):
+        flow_rows = [r for r in rows if r["flow"] == flow]
+        by_setting = defaultdict(dict)
+        for r in flow_rows:
+            by_setting[f"{r['collision']} {r['variant']}"][int(r["n"])] = float(r["signed_error"])
+        ns = sorted({int(r["n"]) for r in rows if r["flow"] in DISC_TITLES})
+        for name, errors in sorted(by_setting.items()):
+            signed.append(f"| {flow} | {name} | " + " | ".join(
+                f"{errors[n]:+.2%}" if n in errors else "" for n in ns) + " |")
+        for weighting, style in (("B1", "--"), ("B2", "-")):
+            for collision in ("BGK", "TRT"):
+                curve = sorted((r for r in flow_rows if r["variant"] == weighting
+                                and r["collision"] == collision), key=lambda r: int(r["n"]))
+                ax.loglog([float(r["wall_s"]) for r in curve],
+                          [float(r["error"]) for r in curve], style, marker="o", markersize=3,
+                          label=f"{collision} {weighting}")
+                for r in curve[::2] if collision == "TRT" else []:
+                    ax.annotate(r["n"], (float(r["wall_s"]), float(r["error"])), fontsize=6)
+        front = pareto_front(flow_rows)
+        ax.loglog([float(r["wall_s"]) for r in front], [float(r["error"]) for r in front],
+                  "k-", drawstyle="steps-post", linewidth=2.5, alpha=0.35, label="Pareto front")
+        for target in TARGETS:
+            ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
+            best = cheapest_holding(flow_rows, target)
+            md.append(f"| {flow} | {target:.0%} | " + (
+                f"{best['collision']} {best['variant']} | {best['n']} | {best['steps']} | "
+                f"{float(best['wall_s']):.3g} | {float(best['error']):.3g} |"
+                if best else "none reached | | | | |"))
+        ax.set_title(DISC_TITLES[flow], fontsize=9)
+        ax.set_xlabel("wall time of the run [s] (one thread); labels: cells per diameter")
+        ax.set_ylabel("relative drag error (steady state)")
+        ax.grid(True, which="both", linewidth=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    write_whole(f"{out}/accuracy_vs_time_discs.png",
+                lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
+    write_text(f"{out}/accuracy_vs_time_discs.md", "\n".join(md) + "\n\nSigned drag error "
+               "(value - reference) / reference:\n\n" + "\n".join(signed) + "\n")
+    print(f"plot_studies: {out}/accuracy_vs_time_discs.png, {out}/accuracy_vs_time_discs.md")
+
+
+def hydrofrac(out):
+    """accuracy_vs_time_hydrofrac.csv (bench/accuracy_vs_time.sh): change of the breakdown
+    pressure and of the crack angle against the finest run of each sweep, against wall time."""
+    rows = read(f"{out}/accuracy_vs_time_hydrofrac.csv")
+    fig, axes = plt.subplots(1, 2, figsize=(11.5, 4.6))
+    md = ["| sweep | dx [m] | cells per d_medium | dt_dem [s] | dt_lb [s] | N | tau | wall s "
+          "| P_b [Pa] | P_b / (rho c_s^2) | P_b change | angle [deg] | angle change [deg] |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for sweep, title in HYDROFRAC_SWEEPS.items():
+        curve = [r for r in rows if r["sweep"] == sweep]
+        if not curve:
+            continue
+        runs, reference = curve[:-1], curve[-1]  # the finest run is the last of its sweep
+        tags = [f"{float(r['cells_per_diameter']):.3g}" if sweep == "dx" else f"N {r['ratio']}"
+                for r in runs]
+        for ax, key in ((axes[0], "p_error"), (axes[1], "angle_error_deg")):
+            xs = [float(r["wall_s"]) for r in runs]
+            ys = [max(float(r[key]), 1e-4) for r in runs]  # an equal angle: at the floor
+            ax.loglog(xs, ys, {"dx": "-", "lb_step": "--"}.get(sweep, ":"), marker="o", markersize=4,
+                      label=f"{title}; reference: the last run, {float(reference['wall_s']):.3g} s")
+            for x, y, tag in zip(xs, ys, tags):
+                ax.annotate(tag, (x, y), fontsize=7)
+            front = pareto_front([dict(r, error=r[key]) for r in runs])
+            ax.loglog([float(r["wall_s"]) for r in front],
+                      [max(float(r[key]), 1e-4) for r in front], "k-", drawstyle="steps-post",
+                      linewidth=2.5, alpha=0.3)
+        for r in curve:
+            md.append(f"| {sweep} | {float(r['dx']):.4g} | {float(r['cells_per_diameter']):.3g} | "
+                      f"{float(r['dt_dem']):.3g} | {float(r['dt_lb']):.3g} | {r['ratio']} | "
+                      f"{float(r['tau']):.4g} | {float(r['wall_s']):.3g} | "
+                      f"{float(r['p_peak']):.4g} | {float(r['peak_density_deviation']):.3g} | "
+                      f"{float(r['p_error']):.3g} | {float(r['angle_deg']):.3g} | "
+                      f"{float(r['angle_error_deg']):.3g} |")
+    for target in TARGETS:
+        axes[0].axhline(target, color="grey", linewidth=0.8, linestyle=":")
+    axes[0].set_ylabel("breakdown pressure: relative change from the reference")
+    axes[1].set_ylabel("crack angle: change from the reference [deg]")
+    for ax in axes:
+        ax.set_title("quick hydraulic-fracture case (600 grains), Pareto fronts in grey",
+                     fontsize=9)
+        ax.set_xlabel("wall time of the run [s] (bplbm, one rank, one thread); "
+                      "labels: cells per d_medium or N")
+        ax.grid(True, which="both", linewidth=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    write_whole(f"{out}/accuracy_vs_time_hydrofrac.png",
+                lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
+    write_text(f"{out}/accuracy_vs_time_hydrofrac.md", "\n".join(md) + "\n")
+    print(f"plot_studies: {out}/accuracy_vs_time_hydrofrac.png, "
+          f"{out}/accuracy_vs_time_hydrofrac.md")
+
+
+def accuracy_all(out):
+    accuracy(out)
+    disc_flows(out)
+    if os.path.exists(f"{out}/accuracy_vs_time_hydrofrac.csv"):
+        hydrofrac(out)
+
+
 def stability(out):
     runs = read(f"{out}/stability_runs.csv")
     edges = read(f"{out}/stability.csv")
@@ -154,4 +284,4 @@ def stability(out):
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[1] not in ("accuracy_vs_time", "stability"):
         sys.exit(__doc__)
-    {"accuracy_vs_time": accuracy, "stability": stability}[sys.argv[1]](sys.argv[2])
+    {"accuracy_vs_time": accuracy_all, "stability": stability}[sys.argv[1]](sys.argv[2])
