@@ -89,7 +89,8 @@ mv "$out/accuracy_vs_time_hydrofrac.csv.tmp" "$out/accuracy_vs_time_hydrofrac.cs
 
 # JSON lines: per sweep the cheapest run (not the reference) whose breakdown pressure is within
 # 1% and 5% of the reference's, as are those of all its finer runs.
-command="bench/accuracy_vs_time.sh$([ $quick -eq 1 ] && echo ' --quick')"
+command="bench/accuracy_vs_time.sh"
+[ $quick -eq 0 ] || command+=" --quick"
 awk -F, -v command="$command" '
   NR > 1 { sweep[NR] = $1; wall[NR] = $8; p[NR] = $9; err[NR] = $14; angle[NR] = $15
            label[NR] = $1 == "dx" ? sprintf("dx %g m (%s cells per diameter)", $2, $3) : "N " $6

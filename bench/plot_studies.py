@@ -213,10 +213,10 @@ def hydrofrac(out):
     axes[0].set_ylabel("breakdown pressure: relative change from the reference")
     axes[1].set_ylabel("crack angle: change from the reference [deg]")
     for ax in axes:
-        ax.set_title("quick hydraulic-fracture case (600 grains), Pareto fronts in grey",
+        ax.set_title("quick hydraulic-fracture case (600 grains); grey: Pareto front per sweep",
                      fontsize=9)
-        ax.set_xlabel("wall time of the run [s] (bplbm, one rank, one thread); "
-                      "labels: cells per d_medium or N")
+        ax.set_xlabel("wall time of the run [s] (bplbm, 1 rank, 1 thread); "
+                      "labels: cells per d_medium, N")
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
