@@ -35,7 +35,7 @@ export OMP_NUM_THREADS=1
 
 d_medium=1.3e-3 dt_default=2.0e-5 dx_default=2.0e-4
 csv="$work/hydrofrac.csv"
-echo "sweep,dx,cells_per_diameter,dt_dem,dt_lb,ratio,tau,wall_s,p_peak,peak_density_deviation,t_peak,angle_deg,broken" > "$csv"
+echo "sweep,dx,cells_per_diameter,dt_dem,dt_lb,ratio,tau,wall_s,p_peak,p_peak_5ms,peak_density_deviation,t_peak,angle_deg,broken" > "$csv"
 # fracture SWEEP DX DT_DEM RATIO: one quick-case run; appends its row (p_peak and the crack
 # angle from in.hydrofrac's closing line "hydrofrac_cracks broken N ... angle A ... peak P t_peak T").
 fracture() {
@@ -52,12 +52,19 @@ fracture() {
        -log none > screen.txt 2>&1) || { tail -n 20 "$dir/screen.txt" >&2; exit 1; }
     awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }' > "$dir/wall_s"
   fi
+  # the peak of the borehole pressure's 5 ms running mean (breaks.txt: t, p, ...): the breakdown
+  # without the ringing of a stiff (small dt_lb) fluid
+  p_mean_peak=$(awk '!/^#/ { n++; t[n] = $1; p[n] = $2; sum += $2
+      while (t[first + 1] <= $1 - 0.005) sum -= p[++first]
+      if ($1 >= 0.005 && sum / (n - first) > best) best = sum / (n - first) }
+    END { print best }' "$dir/breaks.txt")
   awk -v sweep="$sweep" -v dx="$dx" -v dt="$dt_dem" -v dtl="$dt_lb" -v n="$ratio" -v d="$d_medium" \
-      -v wall="$(cat "$dir/wall_s")" '
+      -v wall="$(cat "$dir/wall_s")" -v p_mean_peak="$p_mean_peak" '
     /^hydrofrac groups:/ { tau = $NF; rho_cs2 = $(NF - 2) }
     /^hydrofrac_cracks/ { for (k = 2; k < NF; k += 2) v[$k] = $(k + 1) }
-    END { printf "%s,%g,%.4g,%g,%g,%d,%.4g,%.3f,%.6g,%.4g,%.6g,%.4g,%d\n", sweep, dx, d / dx, dt, dtl, n,
-                 tau, wall, v["peak"], v["peak"] / rho_cs2, v["t_peak"], v["angle"], v["broken"] }' "$dir/screen.txt" | tee -a "$csv"
+    END { printf "%s,%g,%.4g,%g,%g,%d,%.4g,%.3f,%.6g,%.6g,%.4g,%.6g,%.4g,%d\n", sweep, dx, d / dx, dt, dtl, n,
+                 tau, wall, v["peak"], p_mean_peak, v["peak"] / rho_cs2, v["t_peak"], v["angle"], v["broken"] }' \
+      "$dir/screen.txt" | tee -a "$csv"
 }
 # dx sweep at tau 2 (the example's): dt = 2e-5 (dx / 2e-4)^2, finest last.
 dxs=(2.0e-4 1.6e-4 1.3333333333333e-4)
@@ -78,12 +85,12 @@ done
 
 # Errors against the finest run of each sweep (its last row): relative breakdown pressure,
 # crack angle difference in degrees (axes: modulo 180).
-awk -F, -v OFS=, 'NR == 1 { print $0, "p_error", "angle_error_deg"; next }
-  { row[NR] = $0; sweep[NR] = $1; p[NR] = $9; a[NR] = $12; last[$1] = NR }
+awk -F, -v OFS=, 'NR == 1 { print $0, "p_error", "p_5ms_error", "angle_error_deg"; next }
+  { row[NR] = $0; sweep[NR] = $1; p[NR] = $9; p5[NR] = $10; a[NR] = $13; last[$1] = NR }
+  function change(x, ref) { return x > ref ? (x - ref) / ref : (ref - x) / ref }
   END { for (k = 2; k <= NR; ++k) { f = last[sweep[k]]
-          e = (p[k] - p[f]) / p[f]; if (e < 0) e = -e
           d = (a[k] - a[f]) % 180; if (d < 0) d = -d; if (d > 90) d = 180 - d
-          print row[k], e, d } }' \
+          print row[k], change(p[k], p[f]), change(p5[k], p5[f]), d } }' \
   "$csv" > "$out/accuracy_vs_time_hydrofrac.csv.tmp"
 mv "$out/accuracy_vs_time_hydrofrac.csv.tmp" "$out/accuracy_vs_time_hydrofrac.csv"
 
@@ -92,7 +99,7 @@ mv "$out/accuracy_vs_time_hydrofrac.csv.tmp" "$out/accuracy_vs_time_hydrofrac.cs
 command="bench/accuracy_vs_time.sh"
 [ $quick -eq 0 ] || command+=" --quick"
 awk -F, -v command="$command" '
-  NR > 1 { sweep[NR] = $1; wall[NR] = $8; p[NR] = $9; err[NR] = $14; angle[NR] = $15
+  NR > 1 { sweep[NR] = $1; wall[NR] = $8; p[NR] = $9; err[NR] = $15; err5[NR] = $16; angle[NR] = $17
            label[NR] = $1 == "dx" ? sprintf("dx %g m (%s cells per diameter)", $2, $3) : "N " $6
            last[$1] = NR; rows[$1] = rows[$1] " " NR }
   # the cheapest run within target whose finer runs (later in the sweep) all are too
@@ -108,8 +115,8 @@ awk -F, -v command="$command" '
   }
   function add(tag, k) {
     if (!k) return sprintf(",\"setting_%s\":\"none reached\",\"wall_s_%s\":null,\"error_%s\":null", tag, tag, tag)
-    return sprintf(",\"setting_%s\":\"%s\",\"wall_s_%s\":%s,\"error_%s\":%s,\"angle_error_deg_%s\":%s",
-                   tag, label[k], tag, wall[k], tag, err[k], tag, angle[k])
+    return sprintf(",\"setting_%s\":\"%s\",\"wall_s_%s\":%s,\"error_%s\":%s,\"error_5ms_mean_%s\":%s,\"angle_error_deg_%s\":%s",
+                   tag, label[k], tag, wall[k], tag, err[k], tag, err5[k], tag, angle[k])
   }
   END {
     for (s in last) {

@@ -179,10 +179,15 @@ def hydrofrac(out):
     """accuracy_vs_time_hydrofrac.csv (bench/accuracy_vs_time.sh): change of the breakdown
     pressure and of the crack angle against the finest run of each sweep, against wall time."""
     rows = read(f"{out}/accuracy_vs_time_hydrofrac.csv")
-    fig, axes = plt.subplots(1, 2, figsize=(11.5, 4.6))
+    panels = [("p_error", "breakdown pressure (peak): relative change from the reference"),
+              ("p_5ms_error", "peak of the 5 ms mean pressure: relative change"),
+              ("angle_error_deg", "crack angle: change from the reference [deg]")]
+    panels = [p for p in panels if p[0] in rows[0]]
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.6))
     md = ["| sweep | dx [m] | cells per d_medium | dt_dem [s] | dt_lb [s] | N | tau | wall s "
-          "| P_b [Pa] | P_b / (rho c_s^2) | P_b change | angle [deg] | angle change [deg] |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| P_b [Pa] | P_b change | 5 ms mean peak [Pa] | its change | P_b / (rho c_s^2) "
+          "| angle [deg] | angle change [deg] |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for sweep, title in HYDROFRAC_SWEEPS.items():
         curve = [r for r in rows if r["sweep"] == sweep]
         if not curve:
@@ -190,7 +195,7 @@ def hydrofrac(out):
         runs, reference = curve[:-1], curve[-1]  # the finest run is the last of its sweep
         tags = [f"{float(r['cells_per_diameter']):.3g}" if sweep == "dx" else f"N {r['ratio']}"
                 for r in runs]
-        for ax, key in ((axes[0], "p_error"), (axes[1], "angle_error_deg")):
+        for ax, (key, _) in zip(axes, panels):
             xs = [float(r["wall_s"]) for r in runs]
             ys = [max(float(r[key]), 1e-4) for r in runs]  # an equal angle: at the floor
             ax.loglog(xs, ys, {"dx": "-", "lb_step": "--"}.get(sweep, ":"), marker="o", markersize=4,
@@ -205,15 +210,17 @@ def hydrofrac(out):
             md.append(f"| {sweep} | {float(r['dx']):.4g} | {float(r['cells_per_diameter']):.3g} | "
                       f"{float(r['dt_dem']):.3g} | {float(r['dt_lb']):.3g} | {r['ratio']} | "
                       f"{float(r['tau']):.4g} | {float(r['wall_s']):.3g} | "
-                      f"{float(r['p_peak']):.4g} | {float(r['peak_density_deviation']):.3g} | "
-                      f"{float(r['p_error']):.3g} | {float(r['angle_deg']):.3g} | "
+                      f"{float(r['p_peak']):.4g} | {float(r['p_error']):.3g} | "
+                      f"{float(r.get('p_peak_5ms', 'nan')):.4g} | "
+                      f"{float(r.get('p_5ms_error', 'nan')):.3g} | "
+                      f"{float(r['peak_density_deviation']):.3g} | {float(r['angle_deg']):.3g} | "
                       f"{float(r['angle_error_deg']):.3g} |")
-    for target in TARGETS:
-        axes[0].axhline(target, color="grey", linewidth=0.8, linestyle=":")
-    axes[0].set_ylabel("breakdown pressure: relative change from the reference")
-    axes[1].set_ylabel("crack angle: change from the reference [deg]")
-    for ax in axes:
-        ax.set_title("quick hydraulic-fracture case (600 grains); grey: Pareto front per sweep",
+    for ax, (key, _) in zip(axes, panels):
+        for target in TARGETS if key != "angle_error_deg" else ():
+            ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
+    for ax, (_, label) in zip(axes, panels):
+        ax.set_ylabel(label)
+        ax.set_title("quick hydraulic-fracture case (600 grains); grey: Pareto fronts",
                      fontsize=9)
         ax.set_xlabel("wall time of the run [s] (bplbm, 1 rank, 1 thread); "
                       "labels: cells per d_medium, N")
