@@ -28,10 +28,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1
 
-# The sample's box is a whole number of 8e-4 m (dx_fluid 4e-4 on either side of 0), so that every
-# dx = 8e-4 / m below divides it.
-(cd "$work" && "$bplbm" -in "$example/in.prepare" -var n_grains 600 -var dx_fluid 4.0e-4 -log none \
-   > prepare.txt 2>&1) || { tail -n 20 "$work/prepare.txt" >&2; exit 1; }
+# The sample of tests/hydrofrac: a box of 290 cells of 2e-4 m (0.058 m), which every dx below
+# divides.
+(cd "$work" && "$bplbm" -in "$example/in.prepare" -var n_grains 600 -log none > prepare.txt 2>&1) ||
+  { tail -n 20 "$work/prepare.txt" >&2; exit 1; }
 
 d_medium=1.3e-3 dt_default=2.0e-5 dx_default=2.0e-4
 csv="$work/hydrofrac.csv"
@@ -67,8 +67,8 @@ fracture() {
       "$dir/screen.txt" | tee -a "$csv"
 }
 # dx sweep at tau 2 (the example's): dt = 2e-5 (dx / 2e-4)^2, finest last.
-dxs=(2.0e-4 1.6e-4 1.3333333333333e-4)
-[ $quick -eq 1 ] || dxs+=(1.0e-4 8.0e-5)
+dxs=(2.0e-4 1.3333333333333e-4 1.0e-4)
+[ $quick -eq 1 ] || dxs+=(8.0e-5)
 for dx in "${dxs[@]}"; do
   fracture dx "$dx" "$(awk -v dx="$dx" -v t="$dt_default" -v d0="$dx_default" 'BEGIN { printf "%.6g", t * (dx / d0)^2 }')" 1
 done
