@@ -2,7 +2,7 @@
 # bench/accuracy_vs_time.sh [--quick] [--out DIR] [--threads T] [--bin DIR] [--bplbm BIN]: run
 # time against error (BENCHMARKS.md, "Run time against error").
 #  1. The quick hydraulic-fracture case of tests/hydrofrac (examples/hydraulic_fracture, 600
-#     grains, sigma_xx = 2 sigma_yy) through BIN (default build/bplbm), one rank, one thread:
+#     grains, the example's stresses) through BIN (default build/bplbm), one rank, one thread:
 #     breakdown pressure and crack angle against the lattice spacing dx (tau fixed: dt ~ dx^2,
 #     DEM step = LB step) and against the LB-to-DEM step ratio N = dt_lb / dt_dem (dx and either
 #     the DEM step or the LB step fixed), each against the finest run of its sweep. Writes
@@ -48,7 +48,7 @@ fracture() {
     start=$EPOCHREALTIME
     (cd "$dir" && "$bplbm" -in "$example/in.hydrofrac" -var sample "$work/sample.restart" \
        -var q 1.0e-3 -var t_confine 0.04 -var t_inject 0.04 -var out_every 100000 \
-       -var sigma_xx -200 -var sigma_yy -100 -var dx "$dx" -var dt_dem "$dt_dem" -var dt_lb "$dt_lb" \
+       -var dx "$dx" -var dt_dem "$dt_dem" -var dt_lb "$dt_lb" \
        -log none > screen.txt 2>&1) || { tail -n 20 "$dir/screen.txt" >&2; exit 1; }
     awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { print b - a }' > "$dir/wall_s"
   fi
@@ -102,27 +102,32 @@ awk -F, -v command="$command" '
   NR > 1 { sweep[NR] = $1; wall[NR] = $8; p[NR] = $9; err[NR] = $15; err5[NR] = $16; angle[NR] = $17
            label[NR] = $1 == "dx" ? sprintf("dx %g m (%s cells per diameter)", $2, $3) : "N " $6
            last[$1] = NR; rows[$1] = rows[$1] " " NR }
-  # the cheapest run within target whose finer runs (later in the sweep) all are too
-  function cheapest(s, target,   list, n, i, j, k, best, holds) {
+  # the cheapest run whose error e is within target, as are those of its finer runs (later in
+  # the sweep)
+  function cheapest(s, target, e,   list, n, i, j, k, best, holds) {
     n = split(rows[s], list, " ")
     for (i = 1; i < n; ++i) {
       holds = 1
-      for (j = i; j < n; ++j) if (err[list[j]] > target) holds = 0
+      for (j = i; j < n; ++j) if (e[list[j]] > target) holds = 0
       k = list[i]
       if (holds && (!best || wall[k] < wall[best])) best = k
     }
     return best
   }
-  function add(tag, k) {
+  function add(tag, k, e) {
     if (!k) return sprintf(",\"setting_%s\":\"none reached\",\"wall_s_%s\":null,\"error_%s\":null", tag, tag, tag)
-    return sprintf(",\"setting_%s\":\"%s\",\"wall_s_%s\":%s,\"error_%s\":%s,\"error_5ms_mean_%s\":%s,\"angle_error_deg_%s\":%s",
-                   tag, label[k], tag, wall[k], tag, err[k], tag, err5[k], tag, angle[k])
+    return sprintf(",\"setting_%s\":\"%s\",\"wall_s_%s\":%s,\"error_%s\":%s,\"angle_error_deg_%s\":%s",
+                   tag, label[k], tag, wall[k], tag, e[k], tag, angle[k])
   }
   END {
     for (s in last) {
-      f = last[s]; one = cheapest(s, 0.01)
+      f = last[s]; one = cheapest(s, 0.01, err)
       printf "{\"case\":\"pareto_hydrofrac_dx\",\"sweep\":\"%s\",\"quantity\":\"wall_s_to_1pct_breakdown_pressure_change\",\"value\":%s", s, one ? wall[one] : "null"
-      printf "%s%s,\"reference\":\"%s\",\"reference_p_peak\":%s,\"reference_wall_s\":%s", add("1pct", one), add("5pct", cheapest(s, 0.05)), label[f], p[f], wall[f]
+      printf "%s%s", add("1pct", one, err), add("5pct", cheapest(s, 0.05, err), err)
+      # the same for the peak of the 5 ms mean pressure
+      printf "%s", add("5ms_mean_1pct", cheapest(s, 0.01, err5), err5)
+      printf "%s", add("5ms_mean_5pct", cheapest(s, 0.05, err5), err5)
+      printf ",\"reference\":\"%s\",\"reference_p_peak\":%s,\"reference_wall_s\":%s", label[f], p[f], wall[f]
       printf ",\"threads\":1,\"command\":\"%s\"}\n", command
     }
   }' "$out/accuracy_vs_time_hydrofrac.csv" | tee -a "${BPLBM_JSONL:-/dev/null}"
