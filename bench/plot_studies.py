@@ -109,9 +109,8 @@ def accuracy(out):
 DISC_TITLES = {"settling_disc_w4": "disc between walls W = 4 (Faxen; D2Q9, IMB, tau 1.1)",
                "sangani_acrivos_c0.2": "square array c = 0.2 (Sangani-Acrivos; IMB, tau 1)",
                "sangani_acrivos_c0.1": "square array c = 0.1 (Sangani-Acrivos; IMB, tau 1)"}
-HYDROFRAC_SWEEPS = {"dx": "lattice spacing (tau 2, dt ~ dx^2, DEM step = LB step)",
-                    "lb_step": "LB step N DEM steps (dx 2e-4 m, DEM step 2.5e-6 s)",
-                    "dem_step": "DEM step = LB step / N (dx 2e-4 m, LB step 2e-5 s, tau 2)"}
+HYDROFRAC_SWEEPS = {"dx": "dx (tau 2, dt ~ dx^2)", "lb_step": "LB step N dt_dem (dt_dem 2.5e-6 s)",
+                    "dem_step": "DEM step dt_lb / N (dt_lb 2e-5 s)"}
 
 
 def cheapest_holding(rows, target):
@@ -179,9 +178,9 @@ def hydrofrac(out):
     """accuracy_vs_time_hydrofrac.csv (bench/accuracy_vs_time.sh): change of the breakdown
     pressure and of the crack angle against the finest run of each sweep, against wall time."""
     rows = read(f"{out}/accuracy_vs_time_hydrofrac.csv")
-    panels = [("p_error", "breakdown pressure (peak): relative change from the reference"),
+    panels = [("p_error", "breakdown pressure (peak): relative change"),
               ("p_5ms_error", "peak of the 5 ms mean pressure: relative change"),
-              ("angle_error_deg", "crack angle: change from the reference [deg]")]
+              ("angle_error_deg", "crack angle: change [deg]")]
     panels = [p for p in panels if p[0] in rows[0]]
     fig, axes = plt.subplots(1, len(panels), figsize=(5.6 * len(panels), 4.6))
     md = ["| sweep | dx [m] | cells per d_medium | dt_dem [s] | dt_lb [s] | N | tau | wall s "
@@ -198,8 +197,9 @@ def hydrofrac(out):
         for ax, (key, _) in zip(axes, panels):
             xs = [float(r["wall_s"]) for r in runs]
             ys = [max(float(r[key]), 1e-4) for r in runs]  # an equal angle: at the floor
-            ax.loglog(xs, ys, {"dx": "-", "lb_step": "--"}.get(sweep, ":"), marker="o", markersize=4,
-                      label=f"{title}; reference: the last run, {float(reference['wall_s']):.3g} s")
+            ax.loglog(xs, ys, {"dx": "-", "lb_step": "--"}.get(sweep, ":"), marker="o",
+                      markersize=4,
+                      label=f"{title}; ref. {float(reference['wall_s']):.3g} s")
             for x, y, tag in zip(xs, ys, tags):
                 ax.annotate(tag, (x, y), fontsize=7)
             front = pareto_front([dict(r, error=r[key]) for r in runs])
@@ -220,12 +220,11 @@ def hydrofrac(out):
             ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
     for ax, (_, label) in zip(axes, panels):
         ax.set_ylabel(label)
-        ax.set_title("quick hydraulic-fracture case (600 grains); grey: Pareto fronts",
-                     fontsize=9)
-        ax.set_xlabel("wall time of the run [s] (bplbm, 1 rank, 1 thread); "
-                      "labels: cells per d_medium, N")
+        ax.set_xlabel("wall time of the run [s] (bplbm, 1 rank, 1 thread)")
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=7)
+    fig.suptitle("quick hydraulic-fracture case (600 grains): change from the finest run of each "
+                 "sweep (ref.); labels: cells per d_medium or N; grey: Pareto fronts", fontsize=9)
     fig.tight_layout()
     write_whole(f"{out}/accuracy_vs_time_hydrofrac.png",
                 lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
