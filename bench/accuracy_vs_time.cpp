@@ -18,9 +18,14 @@
 // most 40 periods); the cost is the wall time of the whole run (IMB sweep included). A run the
 // guard stops is a row with error nan.
 //
+// A disc between walls (Faxen) and square arrays of cylinders (Sangani & Acrivos 1982): the
+// steady IMB drag against the reference, B1 and B2, BGK and TRT, 8-40 cells per diameter
+// (settling_disc, sangani_acrivos below). The hydraulic-fracture sweeps run through bplbm
+// (bench/accuracy_vs_time.sh).
+//
 // Writes DIR/accuracy_vs_time.csv (one row per run) and, per flow, one JSON line (case
-// pareto_taylor_green, field `flow`; pareto_schaefer_turek): the cheapest run reaching 1% and 5%
-// error.
+// pareto_taylor_green, field `flow`; pareto_schaefer_turek; pareto_settling_disc;
+// pareto_sangani_acrivos, field `flow`): the cheapest run reaching 1% and 5% error.
 #include <array>
 #include <cmath>
 #include <cstdio>
