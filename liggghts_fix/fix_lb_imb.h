@@ -76,7 +76,7 @@ class FixLbImb : public Fix {
   };
   struct Settings {
     double dx = 0, nu = 0, rho = 0, tau = 0, dt_lb = 0;
-    lbm::CollisionModel collision = lbm::CollisionModel::bgk;
+    lbm::CollisionModel collision = lbm::CollisionModel::trt;  // BENCHMARKS.md: less drag error
     double magic = 3.0 / 16.0;
     double les_cs = 0;
     lbm::imb::Weighting weighting = lbm::imb::Weighting::noble_torczynski;
