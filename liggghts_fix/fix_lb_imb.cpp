@@ -40,6 +40,7 @@ namespace {
 
 constexpr int kHydroValues = 6;  // force x y z, torque x y z
 constexpr double kMaxMach = 0.3;
+constexpr double kPi = 3.14159265358979323846;
 // The explicit IMB coupling diverges for grains lighter than the fluid (the added-mass
 // instability): in bench/stability a colliding disc pair failed at rho_p/rho_f 0.85-0.95,
 // depending on tau, and was stable from 1 (BENCHMARKS.md, "Stability envelope").
@@ -810,19 +811,40 @@ void FixLbImb::build_sources() {
     }
     sources.push_back(std::move(out));
   }
-  check_source_settings();
+  check_source_settings(sources);
   fluid_->set_sources(std::move(sources));
   update_source_values();
 }
 
 // A held pressure at or beyond the guard's density limit stops every run: an error; above
-// kMaxSourceDensityDeviation a warning. Resets the per-run warnings of check_source_pressures.
-void FixLbImb::check_source_settings() {
+// kMaxSourceDensityDeviation a warning. A volume rate whose fluid, leaving the region freely,
+// would cross its boundary faster than the Mach guard allows is an error: a closed region only
+// raises its pressure instead. Resets the per-run warnings of check_source_pressures.
+void FixLbImb::check_source_settings(const std::vector<lbm::FluidSource>& sources) {
   source_warned_.assign(s_.sources.size(), false);
   const double guard_limit = lbm::FluidConfig{}.guard_max_density_change;
   for (std::size_t k = 0; k < s_.sources.size(); ++k) {
     const Source& src = s_.sources[k];
-    if (!src.pressure) continue;
+    if (!src.pressure) {
+      // Exit speed u = m / (rho0 S) of the lattice mass m added per LB step through the
+      // surface S of a disc (sphere) of the region's cells, rho0 = 1.
+      const double cells = double(sources[k].total_cells);
+      const double surface = domain->dimension == 2 ? 2.0 * std::sqrt(kPi * cells)
+                                                    : std::cbrt(36.0 * kPi * cells * cells);
+      const double mass = std::fabs(src.value) * units_->dt() / cell_volume();
+      const double mach = units_->mach(mass / surface * units_->velocity_factor());
+      if (mach > kMaxMach) {
+        char msg[640];
+        std::snprintf(msg, sizeof msg,
+                      "Fix lb/imb: source %zu (region %s) rate %g adds %.3g lattice mass per LB "
+                      "step to %.0f cells: leaving through their boundary (about %.0f cells) it "
+                      "would flow at Mach %.3g, above %g; lower the rate, enlarge the region or "
+                      "reduce dt_lb",
+                      k, src.region.c_str(), src.value, mass, cells, surface, mach, kMaxMach);
+        error->all(FLERR, msg);
+      }
+      continue;
+    }
     const double deviation = std::fabs(src.value) / rho_cs2();
     if (deviation <= kMaxSourceDensityDeviation) continue;
     char msg[640];

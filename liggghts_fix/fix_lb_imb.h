@@ -25,6 +25,7 @@ FixStyle(lb/imb,FixLbImb)
 
 namespace lbm {
 class CoupledFluid;
+struct FluidSource;
 class Units;
 namespace io {
 class VtkSeriesWriter;
@@ -107,7 +108,7 @@ class FixLbImb : public Fix {
   void map_grains();
   void check_fluid();
   void check_grain_density();
-  void check_source_settings();
+  void check_source_settings(const std::vector<lbm::FluidSource>& sources);
   void check_source_pressures();
   double rho_cs2() const;
   void add_held_forces();
