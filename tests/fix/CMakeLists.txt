@@ -63,7 +63,7 @@ endforeach()
 set(warning_cases
   "light_grain||Fix lb/imb: grain 1 has rho_p/rho_f = 0.5, below 1"
   "source_pressure_high||Fix lb/imb: source 0 (region hole) pressure 0.5 = 0.15 rho c_s^2 (rho c_s^2 = 3.333 = rho dx^2 / (3 dt_lb^2)) exceeds 0.1"
-  "source_rate_high|-var q 2.0e-5 -var steps 20|Fix lb/imb: source 0 (region hole) mean pressure 0.3473 = 0.104 rho c_s^2 (rho c_s^2 = 3.333) at LB step 4 exceeds 0.1")
+  "source_rate_high|-var q 2.0e-5 -var steps 20|Fix lb/imb: source 0 (region hole) mean pressure 0.3471 = 0.104 rho c_s^2 (rho c_s^2 = 3.333) at LB step 4 exceeds 0.1")
 foreach(entry ${warning_cases})
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 case)

@@ -159,9 +159,11 @@ class ImmersedBoundary {
   // A cache line of cells this sweep updates: the block index of lane 0 (local x a multiple of
   // W), a bit per lane it updates, where its inputs start, whether particles share a cell, and
   // its first load segment. A pack whose covered lanes are all covered by one particle alone
-  // (`owner`, through one periodic image) sums that particle's load in SIMD; its lever arm is
-  // arm0 + (lane, 0, 0), its u_s = v + omega x arm is formed in the sweep from the particle's
-  // motion, and its inputs are B alone. Other packs sum their shares one by one.
+  // (`owner`, through one periodic image) sums that particle's load in SIMD; the lever arm of
+  // lane l is (x0 + l - centre_x, arm_yz), x0 the global x of lane 0, its u_s = v + omega x arm
+  // is formed in the sweep from the particle's motion (per cell as the mapping would, so the
+  // same on any decomposition), and its inputs are B alone. Other packs sum their shares one by
+  // one.
   struct CoveredPack {
     Index base;
     Index input;
@@ -169,7 +171,9 @@ class ImmersedBoundary {
     bool shared;
     int owner;  // -1: several particles or shared cells
     int segment;
-    std::array<double, 3> arm0;
+    int x0;
+    double centre_x;
+    std::array<double, 2> arm_yz;
   };
   // The solid input of a covered cell with total fraction eps: its weight B where every cell
   // relaxes with the run's tau (computed here once per mapping), eps with LES (B needs the cell's
@@ -380,7 +384,10 @@ class ImmersedBoundary {
       pack.lanes = covered[r] | fluid_lanes;
       fluid_lanes = 0u;
       pack.owner = run.particle;
-      pack.arm0 = run.arm(static_cast<int>(base_x));
+      pack.x0 = static_cast<int>(base_x);
+      pack.centre_x = run.centre[0];
+      const std::array<double, 3> arm = run.arm(pack.x0);
+      pack.arm_yz = {arm[1], arm[2]};
       segment_particle_.push_back(run.particle);
       T* in = input_.data() + pack.input;
       for (int lane = 0; lane < W; ++lane)
@@ -431,7 +438,9 @@ class ImmersedBoundary {
     pack.shared = shared;
     pack.owner = -1;
     pack.segment = static_cast<int>(segment_particle_.size());
-    pack.arm0 = {0, 0, 0};
+    pack.x0 = 0;
+    pack.centre_x = 0.0;
+    pack.arm_yz = {0.0, 0.0};
     input_.resize(input_.size() + fields * W, T(0));
     pack_share_end_.push_back(pack_shares_.size());
     return pack;
@@ -610,13 +619,15 @@ class ImmersedBoundary {
     const T* in = view.input + pack.input;
     const V solid = simd::load<V>(in);
     SolidMoments<V> m;
-    if constexpr (Owned) {  // u_s = v + omega x (arm0 + lane e_x): slope omega x e_x per lane
+    if constexpr (Owned) {  // u_s = v + omega x arm, arm_x = x - x_p of each lane's cell
       const Particle& owner = view.particles[pack.owner];
-      const std::array<double, 3> at_lane0 = surface_velocity(owner, pack.arm0);
-      const std::array<double, 3> slope{0.0, owner.angular_velocity[2], -owner.angular_velocity[1]};
-      V lane{};
-      for (int l = 0; l < W; ++l) lane[l] = T(l);
-      for (int d = 0; d < D; ++d) m.m1[d] = T(at_lane0[d]) + T(slope[d]) * lane;
+      const std::array<double, 3>&v = owner.velocity, &w = owner.angular_velocity;
+      const double ay = pack.arm_yz[0], az = pack.arm_yz[1];
+      V arm_x{};
+      for (int l = 0; l < W; ++l) arm_x[l] = T(double(pack.x0 + l) - pack.centre_x);
+      m.m1[0] = T(v[0] + (w[1] * az - w[2] * ay)) + V{};
+      m.m1[1] = T(v[1]) + (T(w[2]) * arm_x - T(w[0] * az));
+      if constexpr (D == 3) m.m1[2] = T(v[2]) + (T(w[0] * ay) - T(w[1]) * arm_x);
     } else {
       for (int d = 0; d < D; ++d) m.m1[d] = simd::load<V>(in + (1 + d) * W);
     }
@@ -630,7 +641,8 @@ class ImmersedBoundary {
     solid_momentum_transfer<L>(b, rho, j, u, g, b_rho);
     double* segment = view.segments + load_fields * std::size_t(pack.segment);
     if (pack.owner >= 0)
-      owner_load(b, g, b_rho, m.m1, pack.arm0, segment);
+      owner_load(b, g, b_rho, m.m1,
+                 {double(pack.x0) - pack.centre_x, pack.arm_yz[0], pack.arm_yz[1]}, segment);
     else
       share_loads(k, g, b_rho, segment);
   }
