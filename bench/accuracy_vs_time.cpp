@@ -99,6 +99,24 @@ const char* name(lbm::CollisionModel m) {
   return m == lbm::CollisionModel::trt ? "TRT" : "BGK";
 }
 
+// The sample of an IMB drag case: `value` against `reference` (NaN where the run failed).
+Sample drag_sample(const std::string& flow, lbm::CollisionModel model,
+                   lbm::imb::Weighting weighting, double tau, int n, long steps,
+                   double cell_updates, double seconds, double value, double reference) {
+  Sample s;
+  s.flow = flow;
+  s.collision = name(model);
+  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
+  s.tau = tau;
+  s.n = n;
+  s.steps = steps;
+  s.cell_updates = cell_updates;
+  s.seconds = seconds;
+  s.signed_error = (value - reference) / reference;
+  s.error = std::fabs(s.signed_error);
+  return s;
+}
+
 // One run: the relative L2 velocity error after half the decay and the fastest of the timed
 // repeats (each from the initial state; repeated while they add up to under 0.3 s).
 template <class L, class T>
@@ -206,18 +224,8 @@ Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
     std::printf("schaefer_turek N=%d: %s\n", cells_per_diameter, e.what());
     cd = std::nan("");
   }
-  Sample s;
-  s.flow = "schaefer_turek_2d1";
-  s.collision = name(model);
-  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
-  s.tau = st_tau;
-  s.n = cells_per_diameter;
-  s.steps = steps;
-  s.cell_updates = double(nx) * ny * double(steps);
-  s.seconds = clock.seconds();
-  s.signed_error = (cd - cd_reference) / cd_reference;
-  s.error = std::fabs(s.signed_error);
-  return s;
+  return drag_sample("schaefer_turek_2d1", model, weighting, st_tau, cells_per_diameter, steps,
+                     double(nx) * ny * double(steps), clock.seconds(), cd, cd_reference);
 }
 
 // Faxen's wall correction for a cylinder moving midway between two plane walls W diameters apart
@@ -278,18 +286,8 @@ Sample settling_disc(int cells_per_diameter, lbm::imb::Weighting weighting,
     k = std::nan("");
   }
   const double k_reference = faxen_k(width_over_d);
-  Sample s;
-  s.flow = "settling_disc_w4";
-  s.collision = name(model);
-  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
-  s.tau = tau;
-  s.n = cells_per_diameter;
-  s.steps = steps;
-  s.cell_updates = double(nx) * ny * double(steps);
-  s.seconds = clock.seconds();
-  s.signed_error = (k - k_reference) / k_reference;
-  s.error = std::fabs(s.signed_error);
-  return s;
+  return drag_sample("settling_disc_w4", model, weighting, tau, cells_per_diameter, steps,
+                     double(nx) * ny * double(steps), clock.seconds(), k, k_reference);
 }
 
 // The square array of cylinders at solid fraction c (Sangani & Acrivos 1982; the set-up of
@@ -313,18 +311,8 @@ Sample sangani_acrivos(double c, double reference, int cells_per_diameter,
   }
   char flow[32];
   std::snprintf(flow, sizeof flow, "sangani_acrivos_c%g", c);
-  Sample s;
-  s.flow = flow;
-  s.collision = name(model);
-  s.variant = weighting == lbm::imb::Weighting::fraction ? "B1" : "B2";
-  s.tau = config.tau;
-  s.n = cells_per_diameter;
-  s.steps = steps;
-  s.cell_updates = double(cells) * cells * double(steps);
-  s.seconds = clock.seconds();
-  s.signed_error = (drag - reference) / reference;
-  s.error = std::fabs(s.signed_error);
-  return s;
+  return drag_sample(flow, model, weighting, config.tau, cells_per_diameter, steps,
+                     double(cells) * cells * double(steps), clock.seconds(), drag, reference);
 }
 
 // The cheapest sample (least wall time) of `flow` whose error is at most `target` and stays so at

@@ -400,6 +400,38 @@ TEST_F(Hydrofrac, OrientationOnOtherPackings) {
   }
 }
 
+// Bounds on how far a run may be from a reference run of the same case.
+struct Agreement {
+  double pressure;   // relative, breakdown pressure
+  double bonds;      // relative, broken bonds at the end
+  double angle_deg;  // crack axis
+};
+
+// Reports `run` against `reference` under `key`: breakdown pressure, broken bonds, crack axis.
+void expect_agreement(const std::string& key, const bplbm_test::Run& run,
+                      const bplbm_test::Run& reference, const Agreement& bound, double wall_s,
+                      const bplbm::JsonLine& detail) {
+  ASSERT_EQ(run.status, 0) << tail(run.text);
+  ASSERT_EQ(reference.status, 0) << tail(reference.text);
+  const auto rows = read_table(run.dir + "/breaks.txt");
+  const auto rows_ref = read_table(reference.dir + "/breaks.txt");
+  ASSERT_GT(rows.size(), 10u);
+  ASSERT_GT(rows_ref.size(), 10u);
+  EXPECT_TRUE(bplbm::report_relative(key, "breakdown_pressure", rows[peak_row(rows)][kPressure],
+                                     rows_ref[peak_row(rows_ref)][kPressure], bound.pressure,
+                                     wall_s, detail));
+  const double broken = rows.back()[kTensile] + rows.back()[kShear];
+  const double broken_ref = rows_ref.back()[kTensile] + rows_ref.back()[kShear];
+  ASSERT_GT(broken_ref, 0.0);
+  EXPECT_TRUE(
+      bplbm::report_relative(key, "broken_bonds", broken, broken_ref, bound.bonds, wall_s, detail));
+  const Orientation o = crack_orientation(run.text), o_ref = crack_orientation(reference.text);
+  ASSERT_GT(o_ref.cracks, 5);
+  EXPECT_TRUE(bplbm::report_absolute(key, "crack_angle_difference_deg",
+                                     axis_difference(o.angle_deg, o_ref.angle_deg), 0.0,
+                                     bound.angle_deg, wall_s, detail));
+}
+
 // The same case on 2 ranks: breakdown pressure within 2%, broken bonds within 5%, crack axis
 // within 10 degrees of the 1-rank run (the grains and the fluid agree to round-off, which the
 // fracture may amplify).
@@ -408,28 +440,8 @@ TEST_F(Hydrofrac, TwoRanksAgreeWithOne) {
   const bplbm::Stopwatch clock;
   const auto& one = aniso_x(1);
   const auto& two = aniso_x(2);
-  ASSERT_EQ(one.status, 0) << tail(one.text);
-  ASSERT_EQ(two.status, 0) << tail(two.text);
-  const auto rows1 = read_table(one.dir + "/breaks.txt");
-  const auto rows2 = read_table(two.dir + "/breaks.txt");
-  ASSERT_GT(rows1.size(), 10u);
-  ASSERT_GT(rows2.size(), 10u);
-  const double p1 = rows1[peak_row(rows1)][kPressure], p2 = rows2[peak_row(rows2)][kPressure];
-  const double w = clock.seconds();
-  const bplbm::JsonLine ranks =
-      bplbm::JsonLine().add("ranks", 2).add("compared_with", "the 1-rank run");
-  EXPECT_TRUE(bplbm::report_relative("hydrofrac_mpi_consistent", "breakdown_pressure", p2, p1, 0.02,
-                                     w, ranks));
-  const double broken1 = rows1.back()[kTensile] + rows1.back()[kShear];
-  const double broken2 = rows2.back()[kTensile] + rows2.back()[kShear];
-  ASSERT_GT(broken1, 0.0);
-  EXPECT_TRUE(bplbm::report_relative("hydrofrac_mpi_consistent", "broken_bonds", broken2, broken1,
-                                     0.05, w, ranks));
-  const Orientation o1 = crack_orientation(one.text), o2 = crack_orientation(two.text);
-  ASSERT_GT(o1.cracks, 5);
-  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_mpi_consistent", "crack_angle_difference_deg",
-                                     axis_difference(o2.angle_deg, o1.angle_deg), 0.0, 10.0, w,
-                                     ranks));
+  expect_agreement("hydrofrac_mpi_consistent", two, one, {0.02, 0.05, 10.0}, clock.seconds(),
+                   bplbm::JsonLine().add("ranks", 2).add("compared_with", "the 1-rank run"));
 }
 
 // in.hydrofrac maps a grain again once it has moved 0.05 cells (fix lb/imb remap_tolerance; in
@@ -441,30 +453,10 @@ TEST_F(Hydrofrac, RemapToleranceBoundsTheChange) {
   const bplbm::Stopwatch clock;
   const auto& lagging = aniso_x(1);
   const auto every = fracture("remap_every", {{"remap_tolerance", "0"}});
-  ASSERT_EQ(lagging.status, 0) << tail(lagging.text);
-  ASSERT_EQ(every.status, 0) << tail(every.text);
-  const auto rows_lagging = read_table(lagging.dir + "/breaks.txt");
-  const auto rows_every = read_table(every.dir + "/breaks.txt");
-  ASSERT_GT(rows_lagging.size(), 10u);
-  ASSERT_GT(rows_every.size(), 10u);
-  const double p_lagging = rows_lagging[peak_row(rows_lagging)][kPressure];
-  const double p_every = rows_every[peak_row(rows_every)][kPressure];
-  const double w = clock.seconds();
-  const bplbm::JsonLine setting = bplbm::JsonLine()
-                                      .add("remap_tolerance", 0.05)
-                                      .add("compared_with", "the same run mapped every step");
-  EXPECT_TRUE(bplbm::report_relative("hydrofrac_remap_tolerance", "breakdown_pressure", p_lagging,
-                                     p_every, 2e-3, w, setting));
-  const double broken_lagging = rows_lagging.back()[kTensile] + rows_lagging.back()[kShear];
-  const double broken_every = rows_every.back()[kTensile] + rows_every.back()[kShear];
-  ASSERT_GT(broken_every, 0.0);
-  EXPECT_TRUE(bplbm::report_relative("hydrofrac_remap_tolerance", "broken_bonds", broken_lagging,
-                                     broken_every, 0.05, w, setting));
-  const Orientation a = crack_orientation(lagging.text), b = crack_orientation(every.text);
-  ASSERT_GT(b.cracks, 5);
-  EXPECT_TRUE(bplbm::report_absolute("hydrofrac_remap_tolerance", "crack_angle_difference_deg",
-                                     axis_difference(a.angle_deg, b.angle_deg), 0.0, 1.0, w,
-                                     setting));
+  expect_agreement("hydrofrac_remap_tolerance", lagging, every, {2e-3, 0.05, 1.0}, clock.seconds(),
+                   bplbm::JsonLine()
+                       .add("remap_tolerance", 0.05)
+                       .add("compared_with", "the same run mapped every step"));
 }
 
 // Drained outer boundary (the anisotropic case): the fluid mass changes by rho times the

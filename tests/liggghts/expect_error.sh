@@ -2,20 +2,7 @@
 # expect_error.sh [--np N --mpiexec M] EXE SCRIPT MESSAGE [bplbm args...]
 # EXE -in SCRIPT (on N MPI ranks) must fail, print MESSAGE, and neither crash nor hang.
 set -uo pipefail
-np=1 mpiexec=mpirun
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --np) np=$2; shift 2 ;;
-    --mpiexec) mpiexec=$2; shift 2 ;;
-    *) break ;;
-  esac
-done
-exe=$1 script=$2 message=$3
-shift 3
-launch=()
-[ "$np" -gt 1 ] && launch=("$mpiexec" --allow-run-as-root --oversubscribe -np "$np")
-out=$(timeout 120 "${launch[@]}" "$exe" -in "$script" -log none "$@" 2>&1)
-status=$?
+source "$(dirname "${BASH_SOURCE[0]}")/run_script.sh" "$@"
 if [ $status -eq 0 ]; then echo "expected failure, got exit 0:"; echo "$out" | tail -n 5; exit 1; fi
 if [ $status -eq 124 ]; then echo "hung (killed after 120 s):"; echo "$out" | tail -n 5; exit 1; fi
 if [ $status -ge 128 ] && [ $status -ne 134 ]; then echo "crashed (status $status):"; echo "$out" | tail -n 5; exit 1; fi

@@ -3,20 +3,7 @@
 # EXE -in SCRIPT (on N MPI ranks) must run to its end (exit 0) and print "WARNING: " MESSAGE
 # exactly once.
 set -uo pipefail
-np=1 mpiexec=mpirun
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --np) np=$2; shift 2 ;;
-    --mpiexec) mpiexec=$2; shift 2 ;;
-    *) break ;;
-  esac
-done
-exe=$1 script=$2 message=$3
-shift 3
-launch=()
-[ "$np" -gt 1 ] && launch=("$mpiexec" --allow-run-as-root --oversubscribe -np "$np")
-out=$(timeout 120 "${launch[@]}" "$exe" -in "$script" -log none "$@" 2>&1)
-status=$?
+source "$(dirname "${BASH_SOURCE[0]}")/run_script.sh" "$@"
 if [ $status -ne 0 ]; then echo "expected a run to its end, got status $status:"; echo "$out" | tail -n 5; exit 1; fi
 count=$(grep -cF -- "WARNING: $message" <<<"$out")
 [ "$count" -eq 1 ] || { echo "expected 'WARNING: $message' once, found it $count times in:"; echo "$out" | tail -n 8; exit 1; }
