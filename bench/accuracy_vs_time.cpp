@@ -99,6 +99,33 @@ const char* name(lbm::CollisionModel m) {
   return m == lbm::CollisionModel::trt ? "TRT" : "BGK";
 }
 
+// Steps `fluid` a period at a time until consecutive period means of `value()` (read after
+// each step) differ by at most `change` of the mean, at most `max_periods` periods; returns the
+// last mean (NaN if the fluid went unstable, reported as `what` N=n) and counts the steps.
+template <class Fluid, class Value>
+double steady_mean(Fluid& fluid, long period, int max_periods, double change, Value value,
+                   long& steps, const char* what, int n) {
+  double mean = 0;
+  steps = 0;
+  try {
+    for (int p = 1; p <= max_periods; ++p) {
+      double sum = 0;
+      for (long step = 0; step < period; ++step) {
+        fluid.step();
+        sum += value();
+      }
+      steps += period;
+      const double previous = mean;
+      mean = sum / period;
+      if (p > 1 && std::fabs(mean - previous) <= change * std::fabs(mean)) break;
+    }
+  } catch (const lbm::InstabilityError& e) {  // a failed setting: no error to plot
+    std::printf("%s N=%d: %s\n", what, n, e.what());
+    mean = std::nan("");
+  }
+  return mean;
+}
+
 // The sample of an IMB drag case: `value` against `reference` (NaN where the run failed).
 Sample drag_sample(const std::string& flow, lbm::CollisionModel model,
                    lbm::imb::Weighting weighting, double tau, int n, long steps,
@@ -206,24 +233,12 @@ Sample schaefer_turek(int cells_per_diameter, lbm::imb::Weighting weighting,
   const double force_scale = 0.5 * u_mean * u_mean * cells_per_diameter;  // cD = 2 F / (U^2 D)
   // Forces averaged over the channel's quarter-wave acoustic period (see the test's header).
   const long period = std::lround(4.0 * (nx + 1) / std::sqrt(lbm::D2Q9::cs2));
-  double cd = 0;
   long steps = 0;
-  try {
-    for (int p = 1; p <= max_periods; ++p) {
-      double force = 0;
-      for (long step = 0; step < period; ++step) {
-        fluid.step();
-        force += imb.loads()[0].force[0];
-      }
-      steps += period;
-      const double previous = cd;
-      cd = force / (period * force_scale);
-      if (p > 1 && std::fabs(cd - previous) <= steady_change * std::fabs(cd)) break;
-    }
-  } catch (const lbm::InstabilityError& e) {  // a failed setting: no error to plot
-    std::printf("schaefer_turek N=%d: %s\n", cells_per_diameter, e.what());
-    cd = std::nan("");
-  }
+  const double cd =
+      steady_mean(
+          fluid, period, max_periods, steady_change, [&] { return imb.loads()[0].force[0]; }, steps,
+          "schaefer_turek", cells_per_diameter) /
+      force_scale;
   return drag_sample("schaefer_turek_2d1", model, weighting, st_tau, cells_per_diameter, steps,
                      double(nx) * ny * double(steps), clock.seconds(), cd, cd_reference);
 }
@@ -267,24 +282,12 @@ Sample settling_disc(int cells_per_diameter, lbm::imb::Weighting weighting,
   disc.radius = 0.5 * cells_per_diameter;
   imb.set_particles({disc});
   const long period = std::lround(4.0 * ny / std::sqrt(lbm::D2Q9::cs2));
-  double k = 0;
   long steps = 0;
-  try {
-    for (int p = 1; p <= max_periods; ++p) {
-      double force = 0;
-      for (long step = 0; step < period; ++step) {
-        fluid.step();
-        force -= imb.loads()[0].force[1];
-      }
-      steps += period;
-      const double previous = k;
-      k = force / period / (4 * pi * nu * u);  // rho = 1: mu = nu
-      if (p > 1 && std::fabs(k - previous) <= steady_change * std::fabs(k)) break;
-    }
-  } catch (const lbm::InstabilityError& e) {
-    std::printf("settling_disc N=%d: %s\n", cells_per_diameter, e.what());
-    k = std::nan("");
-  }
+  const double k = steady_mean(
+                       fluid, period, max_periods, steady_change,
+                       [&] { return -imb.loads()[0].force[1]; }, steps, "settling_disc",
+                       cells_per_diameter) /
+                   (4 * pi * nu * u);  // rho = 1: mu = nu
   const double k_reference = faxen_k(width_over_d);
   return drag_sample("settling_disc_w4", model, weighting, tau, cells_per_diameter, steps,
                      double(nx) * ny * double(steps), clock.seconds(), k, k_reference);

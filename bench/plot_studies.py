@@ -68,6 +68,22 @@ def cheapest(rows, target):
     return min(hits, key=lambda r: float(r["wall_s"])) if hits else None
 
 
+def front_and_targets(ax, flow, flow_rows, choose, describe):
+    """Draws the Pareto front of flow_rows and a line per target error on ax; returns the front
+    and a table row per target: the sample choose(flow_rows, target) picks, named by describe."""
+    front = pareto_front(flow_rows)
+    ax.loglog([float(r["wall_s"]) for r in front], [float(r["error"]) for r in front],
+              "k-", drawstyle="steps-post", linewidth=2.5, alpha=0.35, label="Pareto front")
+    rows = []
+    for target in TARGETS:
+        ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
+        best = choose(flow_rows, target)
+        rows.append(f"| {flow} | {target:.0%} | " + (
+            f"{describe(best)} | {best['n']} | {best['steps']} | {float(best['wall_s']):.3g} "
+            f"| {float(best['error']):.3g} |" if best else "none reached | | | | |"))
+    return front, rows
+
+
 def accuracy(out):
     rows = read(f"{out}/accuracy_vs_time.csv")
     flows = [f for f in FLOW_TITLES if any(r["flow"] == f for r in rows)]
@@ -85,15 +101,8 @@ def accuracy(out):
             style = "--" if "float" in name or "B1" in name else "-"
             ax.loglog([float(r["wall_s"]) for r in curve], [float(r["error"]) for r in curve],
                       style, marker="o", markersize=3, label=name)
-        front = pareto_front(flow_rows)
-        ax.loglog([float(r["wall_s"]) for r in front], [float(r["error"]) for r in front],
-                  "k-", drawstyle="steps-post", linewidth=2.5, alpha=0.35, label="Pareto front")
-        for target in TARGETS:
-            ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
-            best = cheapest(flow_rows, target)
-            md.append(f"| {flow} | {target:.0%} | " + (
-                f"{setting(best)} | {best['n']} | {best['steps']} | {float(best['wall_s']):.3g} "
-                f"| {float(best['error']):.3g} |" if best else "none reached | | | | |"))
+        front, target_rows = front_and_targets(ax, flow, flow_rows, cheapest, setting)
+        md.extend(target_rows)
         for r in front:
             front_md.append(f"| {flow} | {setting(r)} | {r['n']} | {float(r['wall_s']):.3g} | "
                             f"{float(r['mlups']):.0f} | {float(r['error']):.3g} |")
@@ -154,16 +163,8 @@ def disc_flows(out):
                           label=f"{collision} {weighting}")
                 for r in curve[::2] if collision == "TRT" else []:
                     ax.annotate(r["n"], (float(r["wall_s"]), float(r["error"])), fontsize=6)
-        front = pareto_front(flow_rows)
-        ax.loglog([float(r["wall_s"]) for r in front], [float(r["error"]) for r in front],
-                  "k-", drawstyle="steps-post", linewidth=2.5, alpha=0.35, label="Pareto front")
-        for target in TARGETS:
-            ax.axhline(target, color="grey", linewidth=0.8, linestyle=":")
-            best = cheapest_holding(flow_rows, target)
-            md.append(f"| {flow} | {target:.0%} | " + (
-                f"{best['collision']} {best['variant']} | {best['n']} | {best['steps']} | "
-                f"{float(best['wall_s']):.3g} | {float(best['error']):.3g} |"
-                if best else "none reached | | | | |"))
+        md.extend(front_and_targets(ax, flow, flow_rows, cheapest_holding,
+                                    lambda r: f"{r['collision']} {r['variant']}")[1])
         ax.set_title(DISC_TITLES[flow], fontsize=9)
         ax.set_xlabel("wall time of the run [s] (one thread); labels: cells per diameter")
         ax.set_ylabel("relative drag error (steady state)")

@@ -15,6 +15,19 @@ target_compile_definitions(fix_lb_imb_dkt PRIVATE
   BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_EXAMPLES="${FIX_EXAMPLES}"
   BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 
+# fix_lb_imb_KIND_NAME_np1 and _np2: tests/liggghts/expect_KIND.sh (KIND error or warning) runs
+# SCRIPT with -var dir DIR and the further arguments on 1 and 2 ranks and looks for MESSAGE.
+function(add_expect_test kind name script message dir)
+  foreach(np 1 2)
+    add_test(NAME fix_lb_imb_${kind}_${name}_np${np}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_${kind}.sh --np ${np}
+                     --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm> ${script} "${message}"
+                     -var dir ${dir} ${ARGN})
+    set_tests_properties(fix_lb_imb_${kind}_${name}_np${np} PROPERTIES LABELS unit TIMEOUT 150
+                         PROCESSORS ${np})
+  endforeach()
+endfunction()
+
 # Every bad input gives a clear ERROR naming the value, on 1 and 2 ranks (no crash, no hang).
 set(bad_cases
   "tau_too_small|tau = 0.5 must be > 0.5"
@@ -46,15 +59,8 @@ foreach(entry ${bad_cases})
   string(SUBSTRING "${entry}" 0 ${bar} case)
   math(EXPR start "${bar} + 1")
   string(SUBSTRING "${entry}" ${start} -1 message)
-  foreach(np 1 2)
-    add_test(NAME fix_lb_imb_error_${case}_np${np}
-             COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_error.sh --np ${np}
-                     --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/bad/${case}.in "${message}"
-                     -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad)
-    set_tests_properties(fix_lb_imb_error_${case}_np${np} PROPERTIES LABELS unit TIMEOUT 150
-                         PROCESSORS ${np})
-  endforeach()
+  add_expect_test(error ${case} ${CMAKE_CURRENT_SOURCE_DIR}/bad/${case}.in "${message}"
+                  ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 endforeach()
 
 # Set-up and run-time warnings at the edges of the stability envelope (bench/stability,
@@ -70,15 +76,8 @@ foreach(entry ${warning_cases})
   list(GET parts 1 variables)
   list(GET parts 2 message)
   separate_arguments(variables)
-  foreach(np 1 2)
-    add_test(NAME fix_lb_imb_warning_${case}_np${np}
-             COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_warning.sh --np ${np}
-                     --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/warn/${case}.in "${message}"
-                     -var dir ${CMAKE_CURRENT_SOURCE_DIR}/warn ${variables})
-    set_tests_properties(fix_lb_imb_warning_${case}_np${np} PROPERTIES LABELS unit TIMEOUT 150
-                         PROCESSORS ${np})
-  endforeach()
+  add_expect_test(warning ${case} ${CMAKE_CURRENT_SOURCE_DIR}/warn/${case}.in "${message}"
+                  ${CMAKE_CURRENT_SOURCE_DIR}/warn ${variables})
 endforeach()
 
 # Arguments read wrongly before: every number whole-token, finite and in range, counts checked
@@ -100,15 +99,8 @@ foreach(entry ${bad_arguments})
   list(GET parts 0 case)
   list(GET parts 1 arguments)
   list(GET parts 2 message)
-  foreach(np 1 2)
-    add_test(NAME fix_lb_imb_error_${case}_np${np}
-             COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_error.sh --np ${np}
-                     --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/bad/args.in "${message}"
-                     -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad -var args "${arguments}")
-    set_tests_properties(fix_lb_imb_error_${case}_np${np} PROPERTIES LABELS unit TIMEOUT 150
-                         PROCESSORS ${np})
-  endforeach()
+  add_expect_test(error ${case} ${CMAKE_CURRENT_SOURCE_DIR}/bad/args.in "${message}"
+                  ${CMAKE_CURRENT_SOURCE_DIR}/bad -var args "${arguments}")
 endforeach()
 
 # Whole-token number reading of our styles' arguments (no LIGGGHTS needed).
