@@ -195,11 +195,14 @@ void FixLbImb::parse(int narg, char** arg) {
       s_.thickness = args.greater("thickness", 0);
     } else if (!std::strcmp(key, "guard")) {
       s_.guard_every = args.integer_at_least("guard N", 1);
+    } else if (!std::strcmp(key, "extent")) {
+      for (double& bound : s_.extent) bound = args.number("extent bound");
+      s_.have_extent = true;
     } else {
       args.fail(
           "unknown keyword '%s' (allowed: dx, nu, rho, tau, dt_lb, collision, les, "
           "weighting, substeps, bc, force, buoyancy, source, radius_scale, remap_tolerance, init, "
-          "vtk, checkpoint, restart, thickness, guard)",
+          "vtk, checkpoint, restart, thickness, guard, extent)",
           key);
     }
   }
@@ -209,6 +212,10 @@ void FixLbImb::parse(int narg, char** arg) {
   if ((s_.tau > 0) == (s_.dt_lb > 0)) args.fail("give exactly one of tau and dt_lb");
   if (domain->dimension == 2 && (s_.faces[4].given || s_.faces[5].given))
     args.fail("in 2D the z faces are periodic (bc zlo/zhi must not be set)");
+  for (int a = 0; s_.have_extent && a < domain->dimension; ++a)
+    if (!(s_.extent[2 * a] < s_.extent[2 * a + 1]))
+      args.fail("extent %c = [%g, %g] is empty: the upper bound must exceed the lower", "xyz"[a],
+                s_.extent[2 * a], s_.extent[2 * a + 1]);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -235,21 +242,24 @@ void FixLbImb::init() {
     error->all(FLERR, msg);
   }
 
-  // The lattice: whole cells along every axis (one layer in 2D).
+  // The lattice: whole cells of the box or the extent along every axis (one layer in 2D).
+  set_lattice_window();
+  const char* window = s_.have_extent ? "extent" : "box";
   for (int a = 0; a < domain->dimension; ++a) {
-    const long n = whole_cells(domain->prd[a], s_.dx);
+    const double length = lattice_length_[a];
+    const long n = whole_cells(length, s_.dx);
     if (n < 1) {
       std::snprintf(msg, sizeof msg,
-                    "Fix lb/imb: box length %.9g along %c is not a whole number of cells of "
-                    "dx = %.9g (%.9g cells): change dx or the box",
-                    domain->prd[a], "xyz"[a], s_.dx, domain->prd[a] / s_.dx);
+                    "Fix lb/imb: %s length %.9g along %c is not a whole number of cells of "
+                    "dx = %.9g (%.9g cells): change dx or the %s",
+                    window, length, "xyz"[a], s_.dx, length / s_.dx, window);
       error->all(FLERR, msg);
     }
     if (n > kMaxCellsPerAxis) {
       std::snprintf(msg, sizeof msg,
-                    "Fix lb/imb: box length %.9g along %c is %.6g cells of dx = %.9g, more than "
+                    "Fix lb/imb: %s length %.9g along %c is %.6g cells of dx = %.9g, more than "
                     "%ld: increase dx",
-                    domain->prd[a], "xyz"[a], domain -> prd[a] / s_.dx, s_.dx, kMaxCellsPerAxis);
+                    window, length, "xyz"[a], length / s_.dx, s_.dx, kMaxCellsPerAxis);
       error->all(FLERR, msg);
     }
     if (n < comm->procgrid[a]) {
@@ -316,6 +326,71 @@ void FixLbImb::init() {
   }
 }
 
+// The lattice's lower corner and lengths: the extent, checked against the box, or the box. Along
+// a periodic axis the extent must span the box, else the lattice would not be periodic there.
+// In 2D the extent's z pair is ignored: the lattice is one layer through the box.
+void FixLbImb::set_lattice_window() {
+  for (int a = 0; a < 3; ++a) {
+    lattice_lo_[a] = domain->boxlo[a];
+    lattice_length_[a] = domain->prd[a];
+  }
+  if (!s_.have_extent) return;
+  char msg[512];
+  const double tolerance = 1e-6 * s_.dx;
+  for (int a = 0; a < domain->dimension; ++a) {
+    const double lo = s_.extent[2 * a], hi = s_.extent[2 * a + 1];
+    if (lo < domain->boxlo[a] - tolerance || hi > domain->boxhi[a] + tolerance) {
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: extent %c = [%.9g, %.9g] is not inside the box [%.9g, %.9g]: "
+                    "give bounds within the box",
+                    "xyz"[a], lo, hi, domain -> boxlo[a], domain -> boxhi[a]);
+      error->all(FLERR, msg);
+    }
+    if (domain->periodicity[a]) {
+      if (lo > domain->boxlo[a] + tolerance || hi < domain->boxhi[a] - tolerance) {
+        std::snprintf(msg, sizeof msg,
+                      "Fix lb/imb: extent %c = [%.9g, %.9g] does not span the box [%.9g, %.9g], "
+                      "which is periodic along %c: the lattice would not be periodic; use the "
+                      "whole box along %c or a non-periodic boundary",
+                      "xyz"[a], lo, hi, domain -> boxlo[a], domain -> boxhi[a], "xyz"[a], "xyz"[a]);
+        error->all(FLERR, msg);
+      }
+      continue;  // the box's own bounds: the lattice wraps with it
+    }
+    lattice_lo_[a] = lo;
+    lattice_length_[a] = hi - lo;
+  }
+}
+
+// The block cuts along `axis`: LIGGGHTS's subdomain boundaries (comm->xsplit ...) as cell
+// indices of the lattice, so that each rank owns the cells inside its subdomain. Every
+// subdomain must hold at least one cell.
+std::vector<int> FixLbImb::lattice_cuts(int axis) {
+  const int blocks = comm->procgrid[axis];
+  const double* split = axis == 0 ? comm->xsplit : (axis == 1 ? comm->ysplit : comm->zsplit);
+  std::vector<int> planes{0};
+  for (int k = 1; k < blocks; ++k) {
+    const double position = domain->boxlo[axis] + split[k] * domain->prd[axis];
+    const long cut = std::lround((position - lattice_lo_[axis]) / s_.dx);
+    planes.push_back(int(std::clamp(cut, 0L, long(cells_[axis]))));
+  }
+  planes.push_back(cells_[axis]);
+  for (int k = 0; k < blocks; ++k)
+    if (planes[k + 1] <= planes[k]) {
+      char msg[512];
+      std::snprintf(msg, sizeof msg,
+                    "Fix lb/imb: processor %d of %d along %c (subdomain %.9g to %.9g) holds no "
+                    "cell of the lattice [%.9g, %.9g]: use fewer processors along %c or a wider "
+                    "extent",
+                    k + 1, blocks, "xyz"[axis],
+                    domain -> boxlo[axis] + split[k] * domain -> prd[axis],
+                    domain -> boxlo[axis] + split[k + 1] * domain -> prd[axis], lattice_lo_[axis],
+                    lattice_lo_[axis] + lattice_length_[axis], "xyz"[axis]);
+      error->all(FLERR, msg);
+    }
+  return std::vector<int>(planes.begin() + 1, planes.end() - 1);
+}
+
 // Body force density on the fluid in lattice units: `force`, plus the gravity of every fix
 // gravity when buoyancy is on. Read at each run's setup, after every fix's init, so the fluid
 // follows gravity defined after this fix, changed or removed between runs.
@@ -347,14 +422,11 @@ void FixLbImb::create_fluid() {
   MPI_Comm_split(world, 0, block_rank, &lattice_comm_);
 
   std::array<std::vector<int>, 3> cuts;
-  const double* split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
   std::array<bool, 3> periodic{};
   lbm::FaceSpecs faces;
   for (int a = 0; a < 3; ++a) {
     periodic[a] = domain->periodicity[a] != 0;
-    if (a < domain->dimension && grid[a] > 1)
-      cuts[a] = lbm::mpi::Decomposition::cuts_from_fractions(
-          cells_[a], std::vector<double>(split[a] + 1, split[a] + grid[a]));
+    if (a < domain->dimension && grid[a] > 1) cuts[a] = lattice_cuts(a);
     for (int side = 0; side < 2; ++side) {
       const Face& f = s_.faces[2 * a + side];
       const lbm::BoundaryType type =
@@ -403,7 +475,7 @@ void FixLbImb::create_fluid() {
     }
     if (s_.vtk_every > 0) {
       lbm::io::VtkGeometry geometry;
-      for (int a = 0; a < 3; ++a) geometry.origin[a] = domain->boxlo[a] + 0.5 * s_.dx;
+      for (int a = 0; a < 3; ++a) geometry.origin[a] = lattice_lo_[a] + 0.5 * s_.dx;
       geometry.spacing = s_.dx;
       vtk_ = std::make_unique<lbm::io::VtkSeriesWriter>(lattice, s_.vtk_dir, id, *decomposition_,
                                                         geometry);
@@ -425,12 +497,15 @@ void FixLbImb::print_setup_table() {
   const double cells = double(cells_[0]) * cells_[1] * cells_[2];
   const int q = domain->dimension == 2 ? 9 : 19;
   const double bytes = cells * q * 2 * sizeof(double);
-  const double length = domain->prd[0];
+  const double length = lattice_length_[0];
   for (FILE* out : {screen, logfile}) {
     if (!out) continue;
     std::fprintf(out, "fix lb/imb %s:\n", id);
     std::fprintf(out, "  lattice    %s, %d x %d x %d = %.0f cells, dx = %g\n",
                  fluid_->lattice_name(), cells_[0], cells_[1], cells_[2], cells, s_.dx);
+    if (s_.have_extent)
+      std::fprintf(out, "  extent     from (%g, %g, %g), lower corner of the lattice\n",
+                   lattice_lo_[0], lattice_lo_[1], lattice_lo_[2]);
     std::fprintf(out, "  collision  %s%s, tau = %.6g, nu = %g, rho = %g\n",
                  s_.collision == lbm::CollisionModel::trt ? "TRT" : "BGK",
                  s_.les_cs > 0 ? " + Smagorinsky LES" : "", units_->tau(), s_.nu, s_.rho);
@@ -540,12 +615,13 @@ void FixLbImb::check_run_state() {
   MPI_Allreduce(&rmax, &all_max, 1, MPI_DOUBLE, MPI_MAX, world);
   if (all_max == 0) return;  // no grains (yet)
   for (int a = 0; a < domain->dimension; ++a)
-    if (2.0 * all_max * s_.radius_scale > domain->prd[a]) {
+    if (2.0 * all_max * s_.radius_scale > lattice_length_[a]) {
       char msg[256];
       std::snprintf(msg, sizeof msg,
-                    "Fix lb/imb: largest grain diameter %g (x radius_scale %g) exceeds the box "
+                    "Fix lb/imb: largest grain diameter %g (x radius_scale %g) exceeds the %s "
                     "length %g along %c",
-                    2.0 * all_max, s_.radius_scale, domain->prd[a], "xyz"[a]);
+                    2.0 * all_max, s_.radius_scale, s_.have_extent ? "extent" : "box",
+                    lattice_length_[a], "xyz"[a]);
       error->all(FLERR, msg);
     }
   const double r_min_cells = all_min * s_.radius_scale / s_.dx;
@@ -669,22 +745,30 @@ void FixLbImb::map_grains() {
   grain_atom_.clear();
   for (int i = 0; i < all; ++i) {
     if (!(atom->mask[i] & groupbit) || atom->map(atom->tag[i]) != i) continue;
-    for (int a = 0; a < domain->dimension; ++a)
-      if (!domain->periodicity[a] && (atom->x[i][a] < domain->boxlo[a] - 0.5 * s_.dx ||
-                                      atom->x[i][a] > domain->boxhi[a] + 0.5 * s_.dx)) {
+    bool reaches_lattice = true;
+    for (int a = 0; a < domain->dimension; ++a) {
+      if (domain->periodicity[a]) continue;  // the lattice spans the box and wraps
+      const double x = atom->x[i][a];
+      if (x < domain->boxlo[a] - 0.5 * s_.dx || x > domain->boxhi[a] + 0.5 * s_.dx) {
         char msg[256];
         std::snprintf(msg, sizeof msg,
-                      "Fix lb/imb: grain %d at %c = %g is outside the lattice [%g, %g] by more "
+                      "Fix lb/imb: grain %d at %c = %g is outside the %s [%g, %g] by more "
                       "than half a cell (pushed through a wall?): reduce the time step or check "
                       "the walls' stiffness",
-                      atom->tag[i], "xyz"[a], atom -> x[i][a], domain -> boxlo[a],
-                      domain -> boxhi[a]);
+                      atom->tag[i], "xyz"[a], x, s_.have_extent ? "box" : "lattice",
+                      domain->boxlo[a], domain->boxhi[a]);
         error->one(FLERR, msg);
       }
+      // Outside an extent, a grain whose disc does not reach the lattice has no fluid.
+      const double r = atom->radius[i] * s_.radius_scale;
+      if (x + r <= lattice_lo_[a] || x - r >= lattice_lo_[a] + lattice_length_[a])
+        reaches_lattice = false;
+    }
+    if (!reaches_lattice) continue;
     lbm::imb::Particle p;
     p.id = atom->tag[i];
     for (int a = 0; a < domain->dimension; ++a) {
-      p.centre[a] = (atom->x[i][a] - domain->boxlo[a]) * to_cells - 0.5;
+      p.centre[a] = (atom->x[i][a] - lattice_lo_[a]) * to_cells - 0.5;
       p.velocity[a] = atom->v[i][a] * to_lattice_speed;
     }
     for (int a = 0; a < 3; ++a) p.angular_velocity[a] = atom->omega[i][a] * units_->dt();
@@ -795,10 +879,10 @@ void FixLbImb::build_sources() {
     for (long z = box.lo[2]; z < box.hi[2]; ++z)
       for (long y = box.lo[1]; y < box.hi[1]; ++y)
         for (long x = box.lo[0]; x < box.hi[0]; ++x) {
-          const double px = domain->boxlo[0] + (double(x) + 0.5) * s_.dx;
-          const double py = domain->boxlo[1] + (double(y) + 0.5) * s_.dx;
+          const double px = lattice_lo_[0] + (double(x) + 0.5) * s_.dx;
+          const double py = lattice_lo_[1] + (double(y) + 0.5) * s_.dx;
           const double pz =
-              domain->dimension == 2 ? 0.0 : domain->boxlo[2] + (double(z) + 0.5) * s_.dx;
+              domain->dimension == 2 ? 0.0 : lattice_lo_[2] + (double(z) + 0.5) * s_.dx;
           if (region->match(px, py, pz)) out.cells.push_back({int(x), int(y), int(z)});
         }
     long mine = long(out.cells.size());

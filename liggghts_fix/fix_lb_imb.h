@@ -97,6 +97,8 @@ class FixLbImb : public Fix {
     std::string restart_file;
     double thickness = 1;
     int guard_every = 10;
+    bool have_extent = false;               // else the lattice fills the box
+    double extent[6] = {0, 0, 0, 0, 0, 0};  // xlo xhi ylo yhi zlo zhi (z ignored in 2D)
   };
 
  private:
@@ -119,12 +121,16 @@ class FixLbImb : public Fix {
   void write_checkpoint(const std::string& path);
   std::string checkpoint_name(const std::string& pattern) const;
   void check_run_state();
+  void set_lattice_window();
+  std::vector<int> lattice_cuts(int axis);
   void print_time_split(double run_seconds);
   static void lap(double& since, double& bucket);
 
   Settings s_;
   std::unique_ptr<lbm::Units> units_;
   std::array<int, 3> cells_{1, 1, 1};
+  double lattice_lo_[3] = {0, 0, 0};  // lower corner of the lattice: the extent's, or boxlo
+  double lattice_length_[3] = {0, 0, 0};
   int substeps_ = 1;
   std::unique_ptr<lbm::mpi::Decomposition> decomposition_;
   MPI_Comm lattice_comm_ = MPI_COMM_NULL;
