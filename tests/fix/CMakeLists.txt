@@ -93,7 +93,11 @@ set(bad_arguments
   "lattice_too_large@dx 1.0e-12 ${fluid}@cells of dx = 1e-12, more than 1073741824"
   "tau_too_large@dx 1.0e-4 nu 1.0e30 rho 1000 dt_lb 1.0e-3@exceeds 1000: the collision"
   "face_unknown@dx 1.0e-4 ${fluid} bc xmid wall@bc face = xmid is not one of xlo, xhi"
-  "remap_negative@dx 1.0e-4 ${fluid} remap_tolerance -1@remap_tolerance = -1 must be >= 0")
+  "remap_negative@dx 1.0e-4 ${fluid} remap_tolerance -1@remap_tolerance = -1 must be >= 0"
+  "extent_outside_box@dx 1.0e-4 ${fluid} extent 0 4.0e-3 0 3.0e-3 0 0@extent y = [0, 0.003] is not inside the box [0, 0.002]"
+  "extent_not_whole_cells@dx 1.0e-4 ${fluid} extent 0 4.0e-3 0.5e-3 1.75e-3 0 0@extent length 0.00125 along y is not a whole number of cells of dx = 0.0001 (12.5 cells)"
+  "extent_partial_periodic@dx 1.0e-4 ${fluid} extent 1.0e-3 3.0e-3 0 2.0e-3 0 0@extent x = [0.001, 0.003] does not span the box [0, 0.004], which is periodic along x"
+  "extent_empty@dx 1.0e-4 ${fluid} extent 0 4.0e-3 1.0e-3 1.0e-3 0 0@extent y = [0.001, 0.001] is empty")
 foreach(entry ${bad_arguments})
   string(REPLACE "@" ";" parts "${entry}")
   list(GET parts 0 case)
@@ -130,6 +134,16 @@ add_test(NAME fix_lb_imb_error_grain_larger_than_subdomain_np2
                  "exceeds the narrowest subdomain 0.002 along x"
                  -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 set_tests_properties(fix_lb_imb_error_grain_larger_than_subdomain_np2 PROPERTIES LABELS unit
+                     TIMEOUT 150 PROCESSORS 2)
+
+# Only meaningful with a split: a subdomain beside the extent holds no lattice cell.
+add_test(NAME fix_lb_imb_error_extent_misses_subdomain_np2
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_error.sh --np 2
+                 --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad/extent_misses_subdomain.in
+                 "processor 2 of 2 along y (subdomain 0.001 to 0.002) holds no cell of the lattice [0, 0.0008]: use fewer processors along y or a wider extent"
+                 -var dir ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set_tests_properties(fix_lb_imb_error_extent_misses_subdomain_np2 PROPERTIES LABELS unit
                      TIMEOUT 150 PROCESSORS 2)
 
 # 3D settling sphere (ten Cate et al. 2002): heavier, labelled `heavy` (validate.sh --quick
