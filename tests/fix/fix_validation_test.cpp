@@ -136,6 +136,47 @@ TEST(FixLbImb, RestartContinuesIdentically) {
           .add("command", "bplbm -in tests/fix/in.restart_settling -var phase 0|1|2")));
 }
 
+// `extent` confines the lattice to a sub-box: an extent equal to the box changes nothing, and
+// the 80 x 80 lattice as an extent inside a box grown by 1 mm or 4 mm per side (walls on the
+// extent's faces) settles the disc exactly as the 80 x 80 box does, on 1 and 2 ranks; the
+// cells of the margin do not exist (the setup table prints 80 x 80).
+TEST(FixLbImb, ExtentActsAsTheBoxOfItsSize) {
+  bplbm::Stopwatch clock;
+  const std::string script = std::string(BPLBM_TESTS) + "/in.extent_settling";
+  double worst_whole_box = 0, worst_inside = 0;  // extent = box; extent inside a larger box
+  for (int ranks : {1, 2}) {
+    const auto box = bplbm_test::run_bplbm("extent_box", script, {}, ranks);
+    ASSERT_EQ(box.status, 0) << bplbm_test::tail(box.text);
+    const auto reference = bplbm_test::numbers_after(box.text, "final");
+    ASSERT_EQ(reference.size(), 6u) << bplbm_test::tail(box.text);
+    for (const char* margin : {"0", "1.0e-3", "4.0e-3"}) {
+      const auto run = bplbm_test::run_bplbm(std::string("extent_margin") + margin, script,
+                                             {{"extent", "1"}, {"margin", margin}}, ranks);
+      ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+      EXPECT_NE(run.text.find("D2Q9, 80 x 80 x 1 = 6400 cells"), std::string::npos)
+          << "margin " << margin << ":\n"
+          << bplbm_test::tail(run.text);
+      const auto b = bplbm_test::numbers_after(run.text, "final");
+      ASSERT_EQ(b.size(), reference.size()) << bplbm_test::tail(run.text);
+      double& worst = std::string(margin) == "0" ? worst_whole_box : worst_inside;
+      worst = std::max(worst, bplbm_test::max_relative_difference(reference, b));
+    }
+  }
+  const auto details = [&] {
+    return bplbm::JsonLine()
+        .add("source",
+             "the 80 x 80 box without extent, same rank count (x, y, vx, vy, omega_z, "
+             "fluid mass; 15 digits)")
+        .add("command",
+             "mpirun -np 1|2 bplbm -in tests/fix/in.extent_settling [-var extent 1 -var margin "
+             "0|1.0e-3|4.0e-3]");
+  };
+  EXPECT_TRUE(bplbm::report_absolute("fix_extent_whole_box", "max_rel_difference", worst_whole_box,
+                                     0.0, 0.0, clock.seconds(), details()));
+  EXPECT_TRUE(bplbm::report_absolute("fix_extent_inside_box", "max_rel_difference", worst_inside,
+                                     0.0, 1e-12, clock.seconds(), details()));
+}
+
 }  // namespace
 
 namespace {
