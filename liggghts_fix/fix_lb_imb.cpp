@@ -61,7 +61,7 @@ enum VectorIndex {
   kForceY,
   kForceZ,
   kLbSteps,
-  kVelocityX,  // superficial (box-averaged) fluid velocity: momentum / (rho V_box)
+  kVelocityX,  // superficial (lattice-averaged) fluid velocity: momentum / (rho V_lattice)
   kVelocityY,
   kVelocityZ,
   kOutflowVolume,

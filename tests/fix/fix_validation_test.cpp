@@ -177,6 +177,36 @@ TEST(FixLbImb, ExtentActsAsTheBoxOfItsSize) {
                                      0.0, 1e-12, clock.seconds(), details()));
 }
 
+// Outside the extent a grain has no fluid: a disc beyond it falls freely (vy = -g t after 200
+// steps of 2e-5 s); one across its face feels the fluid on the covered cells inside.
+TEST(FixLbImb, ExtentMapsOnlyGrainsReachingIt) {
+  bplbm::Stopwatch clock;
+  const std::string script = std::string(BPLBM_TESTS) + "/in.extent_settling";
+  const bplbm_test::Vars extent{{"extent", "1"}, {"margin", "4.0e-3"}};
+  auto outside_vars = extent;
+  outside_vars.push_back({"cx", "11.0e-3"});
+  auto across_vars = extent;
+  across_vars.push_back({"cx", "8.0e-3"});
+  const auto outside = bplbm_test::run_bplbm("extent_outside", script, outside_vars, 2);
+  ASSERT_EQ(outside.status, 0) << bplbm_test::tail(outside.text);
+  const auto across = bplbm_test::run_bplbm("extent_across", script, across_vars, 2);
+  ASSERT_EQ(across.status, 0) << bplbm_test::tail(across.text);
+  const auto free = bplbm_test::numbers_after(outside.text, "final");
+  const auto held = bplbm_test::numbers_after(across.text, "final");
+  ASSERT_EQ(free.size(), 6u) << bplbm_test::tail(outside.text);
+  ASSERT_EQ(held.size(), 6u) << bplbm_test::tail(across.text);
+  const double free_fall = -9.81 * 200 * 2.0e-5;
+  EXPECT_TRUE(bplbm::report_absolute(
+      "fix_extent_grain_outside", "vy", free[3], free_fall, 1e-12 * std::fabs(free_fall),
+      clock.seconds(),
+      bplbm::JsonLine()
+          .add("source", "free fall -g t")
+          .add("command",
+               "mpirun -np 2 bplbm -in tests/fix/in.extent_settling -var extent 1 -var margin "
+               "4.0e-3 -var cx 11.0e-3")));
+  EXPECT_GT(held[3], 0.5 * free_fall) << "a disc across the extent's face must feel the fluid";
+}
+
 }  // namespace
 
 namespace {
