@@ -511,7 +511,8 @@ void FixLbImb::print_setup_table() {
                  s_.les_cs > 0 ? " + Smagorinsky LES" : "", units_->tau(), s_.nu, s_.rho);
     std::fprintf(out, "  time       dt_lb = %.6g, substeps = %d DEM steps per LB step\n",
                  units_->dt(), substeps_);
-    std::fprintf(out, "  estimates  Ma = %.3g, Re = %.3g (boundary speed %g over box length %g)\n",
+    std::fprintf(out,
+                 "  estimates  Ma = %.3g, Re = %.3g (boundary speed %g over lattice length %g)\n",
                  units_->mach(u_max), units_->reynolds(u_max, length), u_max, length);
     std::fprintf(out, "  memory     %.1f MB populations\n", bytes / 1048576.0);
     for (const auto& w : units_->warnings(
