@@ -136,6 +136,77 @@ TEST(FixLbImb, RestartContinuesIdentically) {
           .add("command", "bplbm -in tests/fix/in.restart_settling -var phase 0|1|2")));
 }
 
+// `extent` confines the lattice to a sub-box: an extent equal to the box changes nothing, and
+// the 80 x 80 lattice as an extent inside a box grown by 1 mm or 4 mm per side (walls on the
+// extent's faces) settles the disc exactly as the 80 x 80 box does, on 1 and 2 ranks; the
+// cells of the margin do not exist (the setup table prints 80 x 80).
+TEST(FixLbImb, ExtentActsAsTheBoxOfItsSize) {
+  bplbm::Stopwatch clock;
+  const std::string script = std::string(BPLBM_TESTS) + "/in.extent_settling";
+  double worst_whole_box = 0, worst_inside = 0;  // extent = box; extent inside a larger box
+  for (int ranks : {1, 2}) {
+    const auto box = bplbm_test::run_bplbm("extent_box", script, {}, ranks);
+    ASSERT_EQ(box.status, 0) << bplbm_test::tail(box.text);
+    const auto reference = bplbm_test::numbers_after(box.text, "final");
+    ASSERT_EQ(reference.size(), 6u) << bplbm_test::tail(box.text);
+    for (const char* margin : {"0", "1.0e-3", "4.0e-3"}) {
+      const auto run = bplbm_test::run_bplbm(std::string("extent_margin") + margin, script,
+                                             {{"extent", "1"}, {"margin", margin}}, ranks);
+      ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+      EXPECT_NE(run.text.find("D2Q9, 80 x 80 x 1 = 6400 cells"), std::string::npos)
+          << "margin " << margin << ":\n"
+          << bplbm_test::tail(run.text);
+      const auto b = bplbm_test::numbers_after(run.text, "final");
+      ASSERT_EQ(b.size(), reference.size()) << bplbm_test::tail(run.text);
+      double& worst = std::string(margin) == "0" ? worst_whole_box : worst_inside;
+      worst = std::max(worst, bplbm_test::max_relative_difference(reference, b));
+    }
+  }
+  const auto details = [&] {
+    return bplbm::JsonLine()
+        .add("source",
+             "the 80 x 80 box without extent, same rank count (x, y, vx, vy, omega_z, "
+             "fluid mass; 15 digits)")
+        .add("command",
+             "mpirun -np 1|2 bplbm -in tests/fix/in.extent_settling [-var extent 1 -var margin "
+             "0|1.0e-3|4.0e-3]");
+  };
+  EXPECT_TRUE(bplbm::report_absolute("fix_extent_whole_box", "max_rel_difference", worst_whole_box,
+                                     0.0, 0.0, clock.seconds(), details()));
+  EXPECT_TRUE(bplbm::report_absolute("fix_extent_inside_box", "max_rel_difference", worst_inside,
+                                     0.0, 1e-12, clock.seconds(), details()));
+}
+
+// Outside the extent a grain has no fluid: a disc beyond it falls freely (vy = -g t after 200
+// steps of 2e-5 s); one across its face feels the fluid on the covered cells inside.
+TEST(FixLbImb, ExtentMapsOnlyGrainsReachingIt) {
+  bplbm::Stopwatch clock;
+  const std::string script = std::string(BPLBM_TESTS) + "/in.extent_settling";
+  const bplbm_test::Vars extent{{"extent", "1"}, {"margin", "4.0e-3"}};
+  auto outside_vars = extent;
+  outside_vars.push_back({"cx", "11.0e-3"});
+  auto across_vars = extent;
+  across_vars.push_back({"cx", "8.0e-3"});
+  const auto outside = bplbm_test::run_bplbm("extent_outside", script, outside_vars, 2);
+  ASSERT_EQ(outside.status, 0) << bplbm_test::tail(outside.text);
+  const auto across = bplbm_test::run_bplbm("extent_across", script, across_vars, 2);
+  ASSERT_EQ(across.status, 0) << bplbm_test::tail(across.text);
+  const auto free = bplbm_test::numbers_after(outside.text, "final");
+  const auto held = bplbm_test::numbers_after(across.text, "final");
+  ASSERT_EQ(free.size(), 6u) << bplbm_test::tail(outside.text);
+  ASSERT_EQ(held.size(), 6u) << bplbm_test::tail(across.text);
+  const double free_fall = -9.81 * 200 * 2.0e-5;
+  EXPECT_TRUE(bplbm::report_absolute(
+      "fix_extent_grain_outside", "vy", free[3], free_fall, 1e-12 * std::fabs(free_fall),
+      clock.seconds(),
+      bplbm::JsonLine()
+          .add("source", "free fall -g t")
+          .add("command",
+               "mpirun -np 2 bplbm -in tests/fix/in.extent_settling -var extent 1 -var margin "
+               "4.0e-3 -var cx 11.0e-3")));
+  EXPECT_GT(held[3], 0.5 * free_fall) << "a disc across the extent's face must feel the fluid";
+}
+
 }  // namespace
 
 namespace {
