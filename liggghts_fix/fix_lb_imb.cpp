@@ -663,12 +663,11 @@ void FixLbImb::check_grain_density() {
     double ratio;
     int tag;
   } lightest{std::numeric_limits<double>::max(), 0}, all;
-  const double pi = 3.14159265358979323846;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double r = atom->radius[i];
     const double volume =
-        domain->dimension == 2 ? pi * r * r * s_.thickness : 4.0 / 3.0 * pi * r * r * r;
+        domain->dimension == 2 ? kPi * r * r * s_.thickness : 4.0 / 3.0 * kPi * r * r * r;
     const double ratio = atom->rmass[i] / (s_.rho * volume);
     if (ratio < lightest.ratio) lightest = {ratio, int(atom->tag[i])};
   }

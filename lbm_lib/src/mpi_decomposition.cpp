@@ -34,18 +34,6 @@ Decomposition::Decomposition(std::array<int, 3> global_size, std::array<std::vec
   }
 }
 
-std::vector<int> Decomposition::cuts_from_fractions(int cells,
-                                                    const std::vector<double>& fractions) {
-  std::vector<int> cuts;
-  for (double f : fractions) {
-    if (!(f > 0.0 && f < 1.0))
-      throw std::invalid_argument("Decomposition: split fraction " + std::to_string(f) +
-                                  " must lie in (0, 1)");
-    cuts.push_back(static_cast<int>(std::lround(f * cells)));
-  }
-  return cuts;
-}
-
 std::vector<int> Decomposition::even_cuts(int cells, int blocks) {
   if (blocks < 1 || blocks > cells)
     throw std::invalid_argument("Decomposition: " + std::to_string(blocks) + " blocks for " +

@@ -38,7 +38,6 @@ TEST(Decomposition, NeighboursWrapOnlyOnPeriodicAxes) {
 TEST(Decomposition, CutHelpers) {
   EXPECT_EQ(Decomposition::even_cuts(10, 3), (std::vector<int>{4, 7}));
   EXPECT_EQ(Decomposition::even_cuts(10, 1), (std::vector<int>{}));
-  EXPECT_EQ(Decomposition::cuts_from_fractions(100, {0.25, 0.6}), (std::vector<int>{25, 60}));
 }
 
 void expect_invalid(const std::function<void()>& make, const std::string& part) {
@@ -56,7 +55,6 @@ TEST(Decomposition, BadInputIsAClearError) {
   expect_invalid([] { Decomposition({10, 10, 1}, {{{0}, {}, {}}}, {}); }, "cut plane 0");
   expect_invalid([] { Decomposition({10, 0, 1}, {}, {}); }, "is 0");
   expect_invalid([] { Decomposition::even_cuts(3, 4); }, "4 blocks for 3 cells");
-  expect_invalid([] { Decomposition::cuts_from_fractions(10, {1.2}); }, "1.2");
   const Decomposition d({10, 10, 1}, {{{4}, {}, {}}}, {});
   expect_invalid([&] { d.box(2); }, "rank 2");
 }

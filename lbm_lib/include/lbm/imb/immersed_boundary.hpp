@@ -244,13 +244,13 @@ class ImmersedBoundary {
               surface_velocity(particles_[segment_particle_[share.segment]], share.arm);
           m.add(share.weight, share.velocity);
         }
-        m.write(in + lane, pack.shared);
+        m.write(in + lane);
       }
     }
   }
 
   // The share moments of a covered cell: m1 = sum w_n u_s,n and m2 = sum w_n u_s,n u_s,n,
-  // written to a pack lane as m1 and (shared packs) the covariance m2 - m1 m1.
+  // written to a lane of its shared pack as m1 and the covariance m2 - m1 m1.
   struct ShareMoments {
     double m1[3] = {0, 0, 0}, m2[6] = {0, 0, 0, 0, 0, 0};
     void add(double w, const std::array<double, 3>& us) {
@@ -259,9 +259,8 @@ class ImmersedBoundary {
       for (int d = 0; d < 3; ++d) m1[d] += w * us[d];
       for (int c = 0; c < 6; ++c) m2[c] += w * uu[c];
     }
-    void write(T* lane_input, bool shared) const {
+    void write(T* lane_input) const {
       for (int d = 0; d < D; ++d) lane_input[(1 + d) * W] = T(m1[d]);
-      if (!shared) return;
       const double mm[6] = {m1[0] * m1[0], m1[1] * m1[1], m1[2] * m1[2],
                             m1[0] * m1[1], m1[0] * m1[2], m1[1] * m1[2]};
       for (int c = 0; c < m2_count; ++c) {
@@ -467,7 +466,7 @@ class ImmersedBoundary {
       ls.share.arm = share.arm;
     }
     in[0] = T(solid_input(fraction));
-    m.write(in, true);
+    m.write(in);
   }
 
   // The shares of the open shared pack, with a load segment per particle in order of appearance.
@@ -623,8 +622,7 @@ class ImmersedBoundary {
       const Particle& owner = view.particles[pack.owner];
       const std::array<double, 3>&v = owner.velocity, &w = owner.angular_velocity;
       const double ay = pack.arm_yz[0], az = pack.arm_yz[1];
-      V arm_x{};
-      for (int l = 0; l < W; ++l) arm_x[l] = T(double(pack.x0 + l) - pack.centre_x);
+      const V arm_x = (T(pack.x0) + lane_index()) - T(pack.centre_x);  // (x0 + l) exact
       m.m1[0] = T(v[0] + (w[1] * az - w[2] * ay)) + V{};
       m.m1[1] = T(v[1]) + (T(w[2]) * arm_x - T(w[0] * az));
       if constexpr (D == 3) m.m1[2] = T(v[2]) + (T(w[0] * ay) - T(w[1]) * arm_x);
@@ -647,12 +645,18 @@ class ImmersedBoundary {
       share_loads(k, g, b_rho, segment);
   }
 
+  // 0, 1, ..., W - 1.
+  static LBM_INLINE V lane_index() {
+    V lane{};
+    for (int l = 0; l < W; ++l) lane[l] = T(l);
+    return lane;
+  }
+
   // The load of a pack's owner: the transfers t = g + b_rho u_s of its covered lanes summed,
   // F = -sum t, T = -sum (arm0 + lane x) x t = -(arm0 x sum t + x x sum lane t).
   static LBM_INLINE void owner_load(const V& b, const V* g, const V& b_rho, const V* us,
                                     const std::array<double, 3>& arm0, double* segment) {
-    V lane{};
-    for (int l = 0; l < W; ++l) lane[l] = T(l);
+    const V lane = lane_index();
     // The packs to reduce: t_x, t_y (t_z), lane t_y (lane t_z).
     V parts[2 * D - 1];
     for (int a = 0; a < D; ++a) {

@@ -31,9 +31,6 @@ class Decomposition {
   Decomposition(std::array<int, 3> global_size, std::array<std::vector<int>, 3> cuts,
                 std::array<bool, 3> periodic);
 
-  // Cut planes from LIGGGHTS-style fractions (xsplit: the n-1 interior cut positions as
-  // fractions of the length), rounded to the nearest cell.
-  static std::vector<int> cuts_from_fractions(int cells, const std::vector<double>& fractions);
   // n blocks as even as possible (the first cells % n blocks get one cell more).
   static std::vector<int> even_cuts(int cells, int blocks);
 
