@@ -14,6 +14,7 @@
 #include "lammps.h"
 #include "signal_handling.h"
 #include "style_registry.h"
+#include "universe.h"
 
 // Both the LAMMPS constructor and Input::clear() (the `clear` command) rebuild Modify and Force
 // and then call LAMMPS::post_create() through the PLT. Defining it here interposes the library's
@@ -23,8 +24,7 @@ void LAMMPS_NS::LAMMPS::post_create() {
   static const auto library_post_create =
       reinterpret_cast<PostCreate>(dlsym(RTLD_NEXT, "_ZN9LAMMPS_NS6LAMMPS11post_createEv"));
   if (!library_post_create) {
-    std::fprintf(stderr, "bplbm: cannot find LAMMPS::post_create in libliggghts: %s\n",
-                 dlerror());
+    std::fprintf(stderr, "bplbm: cannot find LAMMPS::post_create in libliggghts: %s\n", dlerror());
     std::abort();
   }
   library_post_create(this);
@@ -48,6 +48,18 @@ void print_bplbm_styles_at_exit() {
   std::fflush(stdout);
 }
 
+// LIGGGHTS-PUBLIC 3.8's error functions (Error::all, one, fix_error, ...) add, one time in five,
+// a "comment from the off" that they read from a destroyed string (SpecialMessages::
+// generate_message in error_special.h returns the c_str() of a local std::string): a line of
+// garbage after the ERROR, from freed memory. They do so only where the version string contains
+// "PUBLIC"; after the banner, bplbm's says "Public" instead. (read_restart of a file that
+// Debian's liggghts wrote then warns that the versions differ; nothing else reads the string.)
+void hide_public_version(LAMMPS_NS::Universe* universe) {
+  // In place: the Universe owns the buffer (new[] / delete[]).
+  for (char* at = std::strstr(universe->version, "PUBLIC"); at; at = std::strstr(at, "PUBLIC"))
+    std::memcpy(at, "Public", 6);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,6 +79,7 @@ int main(int argc, char** argv) {
   if (asks_for_help(argc, argv)) std::atexit(print_bplbm_styles_at_exit);
 
   auto* lammps = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+  hide_public_version(lammps->universe);
   lammps->input->file();
   delete lammps;
 

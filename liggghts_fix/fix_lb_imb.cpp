@@ -468,7 +468,7 @@ void FixLbImb::create_fluid() {
     lbm::mpi::Communicator lattice(lattice_comm_);
     fluid_ = lbm::make_coupled_fluid(setup, lattice, *decomposition_);
     if (!s_.restart_file.empty()) {
-      lb_steps_ = fluid_->restore(s_.restart_file, {s_.dx, units_->dt(), s_.rho, units_->tau()});
+      lb_steps_ = fluid_->restore(s_.restart_file, checkpoint_scales());
       if (comm->me == 0 && screen)
         std::fprintf(screen, "fix lb/imb %s: fluid restored from %s at LB step %ld\n", id,
                      s_.restart_file.c_str(), lb_steps_);
@@ -1009,9 +1009,15 @@ std::string FixLbImb::checkpoint_name(const std::string& pattern) const {
   return pattern.substr(0, star) + std::to_string(update->ntimestep) + pattern.substr(star + 1);
 }
 
+// The scales and the lattice's place a checkpoint records and a restart must match.
+lbm::io::UnitParameters FixLbImb::checkpoint_scales() const {
+  return {
+      s_.dx, units_->dt(), s_.rho, units_->tau(), {lattice_lo_[0], lattice_lo_[1], lattice_lo_[2]}};
+}
+
 void FixLbImb::write_checkpoint(const std::string& path) {
   try {
-    fluid_->checkpoint(path, {s_.dx, units_->dt(), s_.rho, units_->tau()});
+    fluid_->checkpoint(path, checkpoint_scales());
   } catch (const std::exception& e) {
     char msg[1024];
     std::snprintf(msg, sizeof msg, "Fix lb/imb: checkpoint failed: %s", e.what());

@@ -22,6 +22,7 @@ FixStyle(lb/imb,FixLbImb)
 #include "lbm/boundary.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/imb/solid_operator.hpp"
+#include "lbm/io/checkpoint.hpp"
 
 namespace lbm {
 class CoupledFluid;
@@ -119,6 +120,7 @@ class FixLbImb : public Fix {
   double cell_volume() const;
   void write_vtk();
   void write_checkpoint(const std::string& path);
+  lbm::io::UnitParameters checkpoint_scales() const;
   std::string checkpoint_name(const std::string& pattern) const;
   void check_run_state();
   void set_lattice_window();

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -15,7 +16,7 @@ namespace lbm::io {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'P', 'L', 'B', 'M', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 struct RawHeader {
   char magic[8];
@@ -27,11 +28,12 @@ struct RawHeader {
   std::int64_t global_size[3];
   std::int64_t step;
   double units[4];
+  double origin[3];
   std::uint64_t payload_checksum;
   std::uint64_t header_checksum;
-  std::uint64_t reserved_tail;
+  std::uint64_t reserved_tail[2];
 };
-static_assert(sizeof(RawHeader) == kCheckpointHeaderBytes, "checkpoint header must be 128 bytes");
+static_assert(sizeof(RawHeader) == kCheckpointHeaderBytes, "checkpoint header must be 160 bytes");
 
 // splitmix64 finaliser (Steele, Lea & Flood 2014).
 std::uint64_t mix(std::uint64_t z) {
@@ -59,10 +61,11 @@ std::uint64_t bits_of(T value) {
 }
 
 std::uint64_t header_checksum(const RawHeader& h) {
-  std::uint64_t words[14];
-  std::memcpy(words, &h, sizeof words);  // bytes 0..111: everything before the checksum
+  constexpr int n_words = offsetof(RawHeader, header_checksum) / 8;  // everything before it
+  std::uint64_t words[n_words];
+  std::memcpy(words, &h, sizeof words);
   std::uint64_t sum = 0;
-  for (int i = 0; i < 14; ++i) sum += keyed(words[i], std::uint64_t(i));
+  for (int i = 0; i < n_words; ++i) sum += keyed(words[i], std::uint64_t(i));
   return sum;
 }
 
@@ -285,6 +288,7 @@ RawHeader encode(const CheckpointHeader& h) {
   raw.step = h.step;
   const double units[4] = {h.units.dx, h.units.dt, h.units.rho, h.units.tau};
   std::memcpy(raw.units, units, sizeof units);
+  for (int a = 0; a < 3; ++a) raw.origin[a] = h.units.origin[a];
   return raw;
 }
 
@@ -295,7 +299,11 @@ CheckpointHeader decode(const RawHeader& raw) {
   h.real_size = int(raw.real_size);
   for (int a = 0; a < 3; ++a) h.global_size[a] = int(raw.global_size[a]);
   h.step = raw.step;
-  h.units = {raw.units[0], raw.units[1], raw.units[2], raw.units[3]};
+  h.units = {raw.units[0],
+             raw.units[1],
+             raw.units[2],
+             raw.units[3],
+             {raw.origin[0], raw.origin[1], raw.origin[2]}};
   return h;
 }
 
@@ -325,9 +333,19 @@ std::string mismatch(const std::string& path, const RawHeader& raw, std::int64_t
   if (stored.global_size != expected.global_size)
     return where + "holds a " + size_text(stored.global_size) + " lattice" + run +
            size_text(expected.global_size);
-  if (!(stored.units == expected.units))
+  if (!stored.units.same_scales(expected.units))
     return where + "was written with other units (dx, dt, rho, tau)" + run +
            "different ones; convert the run explicitly instead of restarting";
+  if (stored.units.origin != expected.units.origin) {
+    const auto point = [](const std::array<double, 3>& x) {
+      char text[96];
+      std::snprintf(text, sizeof text, "(%g, %g, %g)", x[0], x[1], x[2]);
+      return std::string(text);
+    };
+    return where + "holds a lattice whose lower corner is at " + point(stored.units.origin) + run +
+           "one at " + point(expected.units.origin) +
+           " (another box or extent): restart on the lattice it was written on";
+  }
   const std::int64_t needed = std::int64_t(kCheckpointHeaderBytes) + payload_bytes(stored);
   if (file_bytes != needed)
     return where + (file_bytes < needed ? "is truncated: " : "has trailing data: ") +

@@ -53,7 +53,8 @@ set(bad_cases
   "coincident_grains|are 0 apart, at the same position"
   "grain_through_wall|is outside the lattice [0, 0.002] by more than half a cell"
   "source_pressure_too_high|pressure 2 = 0.6 rho c_s^2 (rho c_s^2 = 3.333 = rho dx^2 / (3 dt_lb^2)) reaches the guard's density limit 0.5"
-  "source_rate_mach|rate 0.0001 adds 10 lattice mass per LB step to 64 cells")
+  "source_rate_mach|rate 0.0001 adds 10 lattice mass per LB step to 64 cells"
+  "restart_other_extent|lower corner is at (0, 0, -5e-05)")
 foreach(entry ${bad_cases})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} case)

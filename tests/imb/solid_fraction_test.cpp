@@ -32,6 +32,32 @@ Particle particle_at(double x, double y, double z, double r, long id = 0) {
   return p;
 }
 
+// The mapping's own atan2 (detail::polar_angle) against libm's: random points of every octant
+// and scale, the axes, the diagonals, zeros and the reduction boundaries tan(pi/16), tan(3pi/16).
+TEST(SolidFraction, PolarAngleAgreesWithAtan2) {
+  using lbm::imb::detail::polar_angle;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), decade(-6.0, 6.0);
+  double worst = 0.0;
+  for (int t = 0; t < 200000; ++t) {
+    const double scale = std::pow(10.0, decade(rng));
+    const double x = scale * unit(rng), y = scale * unit(rng);
+    worst = std::max(worst, std::fabs(polar_angle(y, x) - std::atan2(y, x)));
+  }
+  EXPECT_LT(worst, 5e-16);
+  const double special[] = {0.0,
+                            1.0,
+                            -1.0,
+                            0.19891236737965800691,
+                            0.66817863791929891999,
+                            1.0 / 0.19891236737965800691,
+                            1.0 / 0.66817863791929891999,
+                            3.5};
+  for (double y : special)
+    for (double x : {1.0, -1.0, 0.0, 2.0})
+      EXPECT_NEAR(polar_angle(y, x), std::atan2(y, x), 5e-16) << "y " << y << " x " << x;
+}
+
 TEST(SolidFraction, DiscCellAgreesWithFineSampling) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -171,7 +171,7 @@ void flip_byte(const std::string& path, long offset) {
 const long kPayloadBytes = long(kQ) * kSize[0] * kSize[1] * kSize[2] * 8;
 
 TEST(Checkpoint, CorruptedPopulationIsDetected) {
-  damaged("corrupt_payload", [](const std::string& p) { flip_byte(p, 128 + kPayloadBytes / 3); },
+  damaged("corrupt_payload", [](const std::string& p) { flip_byte(p, lbm::io::kCheckpointHeaderBytes + kPayloadBytes / 3); },
           {"corrupted", "checksum"});
 }
 
@@ -181,8 +181,9 @@ TEST(Checkpoint, CorruptedHeaderIsDetected) {
 }
 
 TEST(Checkpoint, TruncatedFileIsDetected) {
-  damaged("truncated", [](const std::string& p) { ASSERT_EQ(::truncate(p.c_str(), 128 + 999), 0); },
-          {"truncated", std::to_string(128 + 999) + " bytes"});
+  const long cut = lbm::io::kCheckpointHeaderBytes + 999;
+  damaged("truncated", [cut](const std::string& p) { ASSERT_EQ(::truncate(p.c_str(), cut), 0); },
+          {"truncated", std::to_string(cut) + " bytes"});
   damaged("truncated_header", [](const std::string& p) { ASSERT_EQ(::truncate(p.c_str(), 60), 0); },
           {"truncated"});
 }
@@ -207,6 +208,10 @@ TEST(Checkpoint, MismatchedRunIsRejected) {
   CheckpointHeader other_units = header<double>();
   other_units.units.tau = 0.9;
   expect_read_error(path, other_units, {"units"});
+  // The same lattice elsewhere (a shifted box or extent).
+  CheckpointHeader moved = header<double>();
+  moved.units.origin = {0.0, 2.5e-4, 0.0};
+  expect_read_error(path, moved, {"lower corner is at (0, 0, 0)", "one at (0, 0.00025, 0)"});
   // A lattice of another size: its decomposition has the other size too.
   CheckpointHeader other_size = header<double>();
   other_size.global_size = {13, 10, 8};

@@ -10,4 +10,11 @@ if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" <<<"$out"; 
   echo "sanitizer report:"; grep -E -A5 "Sanitizer|runtime error:" <<<"$out" | head -n 20; exit 1
 fi
 grep -qF -- "$message" <<<"$out" || { echo "expected '$message' in:"; echo "$out" | tail -n 5; exit 1; }
+# Nothing but ERROR lines may end with the error's source location: LIGGGHTS-PUBLIC adds a
+# "comment from the off" there, read from freed memory (bplbm_main.cpp, hide_public_version).
+where=$(grep -m1 -E '^ERROR' <<<"$out" | grep -oE '\([^()]*:[0-9]+\)$')
+if [ -n "$where" ] && grep -F -- "$where" <<<"$out" | grep -qv '^ERROR'; then
+  echo "a line other than the ERROR ends with $where:"; grep -F -- "$where" <<<"$out" | head -n 3
+  exit 1
+fi
 echo "got expected error on $np rank(s): $(grep -F -- "$message" <<<"$out" | head -n 1)"

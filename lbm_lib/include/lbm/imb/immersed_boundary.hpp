@@ -356,25 +356,25 @@ class ImmersedBoundary {
   void add_owned_part(long xa, long xb, int y, int z, long block_x, const std::size_t* meeting,
                       int count) {
     const Block<L, T>& block = solver_.block();
-    const std::uint8_t* flags = block.flags();
     const auto& runs = coverage_.runs();
     const double* rim = coverage_.rim_fractions();
-    const Index base = block.index(static_cast<int>(xa - xa % W), y, z);
-    const long base_x = xa - xa % W + block_x;  // global x of lane 0
-    std::uint32_t covered[Coverage<D>::max_shares] = {};
-    std::uint32_t fluid_lanes = 0u;
-    int m = 0;  // the first meeting run not before the cell
-    for (long x = xa; x < xb; ++x) {
-      const Index i = base + (x - xa + xa % W);
-      if (flags[i] == solid) continue;
-      cell_index_.push_back(i);
-      const int lane = static_cast<int>(x % W);
-      const long gx = x + block_x;
-      while (m < count && runs[meeting[m]].end <= gx) ++m;
-      if (m < count && runs[meeting[m]].begin <= gx)
-        covered[m] |= 1u << lane;
-      else
-        fluid_lanes |= 1u << lane;
+    const long line_x = xa - xa % W;  // block x of lane 0
+    const Index base = block.index(static_cast<int>(line_x), y, z);
+    const long base_x = line_x + block_x;  // global x of lane 0
+    // Lanes [a, b) as a mask (a <= b <= W).
+    const auto lanes_between = [](long a, long b) {
+      return b <= a ? 0u : static_cast<std::uint32_t>(((std::uint64_t(1) << b) - 1) >> a << a);
+    };
+    const std::uint32_t open = lanes_between(xa - line_x, xb - line_x) & ~solid_lanes(base);
+    for (std::uint32_t rest = open; rest != 0u; rest &= rest - 1u)
+      cell_index_.push_back(base + __builtin_ctz(rest));
+    std::uint32_t covered[Coverage<D>::max_shares];
+    std::uint32_t fluid_lanes = open;
+    for (int r = 0; r < count; ++r) {
+      const CoveredRun& run = runs[meeting[r]];
+      covered[r] = open & lanes_between(std::max<long>(run.begin - base_x, 0),
+                                        std::min<long>(run.end - base_x, W));
+      fluid_lanes &= ~covered[r];
     }
     for (int r = 0; r < count; ++r) {
       if (covered[r] == 0u) continue;
@@ -389,14 +389,24 @@ class ImmersedBoundary {
       pack.arm_yz = {arm[1], arm[2]};
       segment_particle_.push_back(run.particle);
       T* in = input_.data() + pack.input;
-      for (int lane = 0; lane < W; ++lane)
-        if (covered[r] >> lane & 1u) {
-          const double eps = run.fraction(static_cast<int>(base_x + lane), rim);
-          in[lane] = T(eps == 1.0 ? full_input_ : solid_input(eps));
-          ++covered_cells_;
-        }
+      for (std::uint32_t rest = covered[r]; rest != 0u; rest &= rest - 1u) {
+        const int lane = __builtin_ctz(rest);
+        const int x = static_cast<int>(base_x + lane);
+        in[lane] = x >= run.full_begin && x < run.full_end ? T(full_input_)
+                                                           : T(solid_input(run.fraction(x, rim)));
+      }
+      covered_cells_ += static_cast<std::size_t>(__builtin_popcount(covered[r]));
     }
     if (fluid_lanes != 0u) new_pack(base, false, fields_single).lanes = fluid_lanes;  // m1 = 0
+  }
+
+  // The lanes of the block line at `base` that are solid obstacle cells (Solver::set_solid).
+  std::uint32_t solid_lanes(Index base) const {
+    if (solver_.solid_version() == 0) return 0u;
+    const std::uint8_t* flags = solver_.block().flags() + base;
+    std::uint32_t lanes = 0u;
+    for (int lane = 0; lane < W; ++lane) lanes |= std::uint32_t(flags[lane] == solid) << lane;
+    return lanes;
   }
 
   // Cells [xa, xb) of one block line where some cell has several shares: one pack, its cells'

@@ -19,23 +19,54 @@ inline double half_chord(double x, double r) {
   return std::sqrt(std::max(r * r - x * x, 0.0));
 }
 
+// atan(t) for |t| <= tan(pi/16): its Taylor series t - t^3/3 + t^5/5 - ... to t^21/21 (the
+// remainder is below t^23/23 < 1e-17 there), by Horner in t^2.
+inline double atan_reduced(double t) {
+  constexpr double c[11] = {1.0,      -1.0 / 3,  1.0 / 5,  -1.0 / 7,  1.0 / 9, -1.0 / 11,
+                            1.0 / 13, -1.0 / 15, 1.0 / 17, -1.0 / 19, 1.0 / 21};
+  const double z = t * t;
+  double s = c[10];
+  for (int k = 9; k >= 0; --k) s = c[k] + z * s;
+  return t * s;
+}
+
+// atan2(y, x) in [-pi, pi] within a few 1e-16 (tests/imb/solid_fraction_test.cpp), without a
+// libm call or a branch: the ratio t = min/max of |x|, |y| in [0, 1] is reduced about the
+// nearest of tan(0), tan(pi/8), tan(pi/4) by atan t = k pi/8 + atan((t - c_k)/(1 + t c_k)),
+// leaving |t'| <= tan(pi/16), then mapped to the octant of (x, y). The mapping of a disc calls it
+// for each grid line (a libm atan2 there dominated the cost of mapping the grains).
+inline double polar_angle(double y, double x) {
+  constexpr double tan_pi_16 = 0.19891236737965800691, tan_3pi_16 = 0.66817863791929891999;
+  constexpr double tan_pi_8 = 0.41421356237309504880;
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const bool steep = ay > ax;
+  const double num = steep ? ax : ay, den = steep ? ay : ax;
+  const double t = den > 0.0 ? num / den : 0.0;
+  const double c = t > tan_3pi_16 ? 1.0 : (t > tan_pi_16 ? tan_pi_8 : 0.0);
+  const double base = t > tan_3pi_16 ? 0.25 * pi : (t > tan_pi_16 ? 0.125 * pi : 0.0);
+  double angle = base + atan_reduced((t - c) / (1.0 + t * c));  // in [0, pi/4]
+  angle = steep ? 0.5 * pi - angle : angle;
+  angle = x < 0.0 ? pi - angle : angle;
+  return y < 0.0 ? -angle : angle;
+}
+
 }  // namespace detail
 
 // A grid line x = a or y = b (relative to the disc centre) and what every quadrant area with a
 // corner on it needs: the half chord h = sqrt(r^2 - offset^2) and the polar angle of the point
 // where the line meets the circle, (a, h) for x = a: atan2(h, a) in [0, pi]; (h, b) for y = b:
-// atan2(b, h) in [-pi/2, pi/2]. A disc's cells share their lines, so the one atan2 of each line
-// serves every corner on it.
+// atan2(b, h) in [-pi/2, pi/2] (detail::polar_angle). A disc's cells share their lines, so the one
+// angle of each line serves every corner on it.
 struct DiscLine {
   double offset, half_chord, angle;
 };
 inline DiscLine disc_vertical_line(double a, double r) {
   const double h = detail::half_chord(a, r);
-  return {a, h, std::atan2(h, a)};
+  return {a, h, detail::polar_angle(h, a)};
 }
 inline DiscLine disc_horizontal_line(double b, double r) {
   const double h = detail::half_chord(b, r);
-  return {b, h, std::atan2(b, h)};
+  return {b, h, detail::polar_angle(b, h)};
 }
 
 // Area of the disc |p| < r in the quadrant {x >= a, y >= b}, exact up to round-off, from the

@@ -1,14 +1,15 @@
 // Checkpoint/restart of the populations in a format independent of the decomposition.
 //
-// File layout (little-endian, version 1): a 128-byte header, then the populations in global
+// File layout (little-endian, version 2): a 160-byte header, then the populations in global
 // index order, population-major: f[q][z][y][x] for q = 0..Q-1 over the whole lattice, each
 // value `real_size` bytes. Header:
 //   0  char[8]  magic "BPLBMCKP"       40  int64[3] global size nx, ny, nz
-//   8  uint32   format version (1)     64  int64    time step
+//   8  uint32   format version (2)     64  int64    time step
 //   12 uint32   Q                      72  double[4] units dx, dt, rho, tau
-//   16 uint32   real size (4 or 8)     104 uint64   payload checksum
-//   20 uint32   reserved (0)           112 uint64   header checksum (of bytes 0..111)
-//   24 char[16] lattice name           120 reserved (0)
+//   16 uint32   real size (4 or 8)     104 double[3] origin (lower corner of the lattice)
+//   20 uint32   reserved (0)           128 uint64   payload checksum
+//   24 char[16] lattice name           136 uint64   header checksum (of bytes 0..135)
+//                                      144 reserved (0)
 // Checksums are position-keyed sums mod 2^64: sum over values v at global position g of
 // mix(bits(v) ^ mix(g)), mix = the splitmix64 finaliser (Steele, Lea & Flood 2014). The sum
 // is independent of the order of summation, so each rank checksums what it owns and one
@@ -29,15 +30,18 @@
 
 namespace lbm::io {
 
-// Physical scales of the run (lattice units are 1); compared exactly on restart.
+// Physical scales of the run (lattice units are 1) and where its lattice lies; compared exactly
+// on restart (a lattice of the same size moved elsewhere is another fluid).
 struct UnitParameters {
-  double dx = 1.0;   // lattice spacing [m]
-  double dt = 1.0;   // time step [s]
-  double rho = 1.0;  // reference density [kg/m^3]
-  double tau = 1.0;  // BGK relaxation time (lattice units)
-  bool operator==(const UnitParameters& o) const {
+  double dx = 1.0;                              // lattice spacing [m]
+  double dt = 1.0;                              // time step [s]
+  double rho = 1.0;                             // reference density [kg/m^3]
+  double tau = 1.0;                             // BGK relaxation time (lattice units)
+  std::array<double, 3> origin{0.0, 0.0, 0.0};  // lower corner of the lattice [m]
+  bool same_scales(const UnitParameters& o) const {
     return dx == o.dx && dt == o.dt && rho == o.rho && tau == o.tau;
   }
+  bool operator==(const UnitParameters& o) const { return same_scales(o) && origin == o.origin; }
 };
 
 struct CheckpointHeader {
@@ -65,7 +69,7 @@ struct PopulationView {
   std::uint8_t stateless = 0;
 };
 
-inline constexpr std::size_t kCheckpointHeaderBytes = 128;
+inline constexpr std::size_t kCheckpointHeaderBytes = 160;
 
 // Collective. Writes the populations of every rank's owned box (decomposition.box(rank)) with
 // `header` (q, real_size = sizeof(T), global size as the decomposition's). Throws
@@ -79,7 +83,7 @@ void write_checkpoint(const mpi::Communicator& comm, const std::string& path,
 // Collective. Reads this rank's owned box of a checkpoint written on any decomposition into
 // `populations` and returns the stored header. Throws std::runtime_error (on every rank, naming
 // the path and the field) if the file is missing, truncated, corrupted (checksums) or does
-// not match `expected` in lattice, Q, real size, global size or units (expected.step is
+// not match `expected` in lattice, Q, real size, global size, units or origin (expected.step is
 // ignored). `populations` is left undefined when it throws.
 template <typename T>
 CheckpointHeader read_checkpoint(const mpi::Communicator& comm, const std::string& path,
