@@ -30,9 +30,10 @@ namespace bplbm::bpm {
 namespace {
 
 template <class Array>
-Array* add_cell_array(vtkPolyData* data, const char* name, std::size_t n) {
+Array* add_cell_array(vtkPolyData* data, const char* name, std::size_t n, int components = 1) {
   vtkNew<Array> array;
   array->SetName(name);
+  array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(static_cast<vtkIdType>(n));
   data->GetCellData()->AddArray(array);
   return array;  // held by the cell data
@@ -131,6 +132,7 @@ std::string crack_polydata(const std::vector<Break>& breaks, int dimension) {
   auto* width = add_cell_array<vtkDoubleArray>(data, "width", n);
   auto* id_a = add_cell_array<vtkIntArray>(data, "id_a", n);
   auto* id_b = add_cell_array<vtkIntArray>(data, "id_b", n);
+  auto* normal = add_cell_array<vtkDoubleArray>(data, "normal", n, 3);
   for (std::size_t k = 0; k < n; ++k) {
     const Break& b = breaks[k];
     double t[3];
@@ -144,6 +146,7 @@ std::string crack_polydata(const std::vector<Break>& breaks, int dimension) {
     width->SetValue(k, b.width);
     id_a->SetValue(k, b.tag_a);
     id_b->SetValue(k, b.tag_b);
+    normal->SetTuple(static_cast<vtkIdType>(k), b.normal);
   }
   set_lines(data, points, n);
   return encode(data);

@@ -48,7 +48,7 @@ target_link_libraries(compare_numbers PRIVATE bplbm_flags)
 
 # Each component owns a subdirectory with its own CMakeLists.txt. Those that run the bplbm
 # executable (LIGGGHTS styles) are left out of a build without LIGGGHTS.
-set(BPLBM_LIGGGHTS_TEST_SUBDIRS bpm fix fuzz hydrofrac liggghts)
+set(BPLBM_LIGGGHTS_TEST_SUBDIRS bpm fix fuzz hydrofrac hydrofrac3d liggghts)
 file(GLOB BPLBM_TEST_SUBDIRS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(list_file ${BPLBM_TEST_SUBDIRS})
   get_filename_component(sub ${list_file} DIRECTORY)

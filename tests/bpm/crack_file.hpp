@@ -17,6 +17,7 @@ struct CrackSegment {
   long step, id_a, id_b, mode;
   double x[3];  // the segment's midpoint: the contact point
   double width, time;
+  double normal[3];  // the contact normal
   double end[2][3];
 };
 
@@ -29,9 +30,9 @@ inline std::vector<CrackSegment> read_crack_file(const std::string& path) {
   reader->Update();
   vtkPolyData* data = reader->GetOutput();
   vtkCellData* cells = data->GetCellData();
-  const char* names[] = {"step", "id_a", "id_b", "mode", "width", "time"};
-  vtkDataArray* arrays[6];
-  for (int a = 0; a < 6; ++a)
+  const char* names[] = {"step", "id_a", "id_b", "mode", "width", "time", "normal"};
+  vtkDataArray* arrays[7];
+  for (int a = 0; a < 7; ++a)
     if (!(arrays[a] = cells->GetArray(names[a]))) return out;
   const vtkIdType n = data->GetNumberOfCells();
   if (data->GetNumberOfPoints() != 2 * n) return out;
@@ -43,6 +44,7 @@ inline std::vector<CrackSegment> read_crack_file(const std::string& path) {
     s.mode = static_cast<long>(arrays[3]->GetTuple1(k));
     s.width = arrays[4]->GetTuple1(k);
     s.time = arrays[5]->GetTuple1(k);
+    arrays[6]->GetTuple(k, s.normal);
     data->GetPoint(2 * k, s.end[0]);
     data->GetPoint(2 * k + 1, s.end[1]);
     for (int d = 0; d < 3; ++d) s.x[d] = 0.5 * (s.end[0][d] + s.end[1][d]);

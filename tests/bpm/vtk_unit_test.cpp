@@ -71,7 +71,7 @@ TEST(BpmVtkUnit, CracksAreSegmentsAcrossTheContact) {
   }
 }
 
-// In 3D the segment lies in the contact plane, also for a normal along z.
+// In 3D the segment lies in the contact plane, also for a normal along z; the normal is stored.
 TEST(BpmVtkUnit, CrackSegmentsIn3D) {
   const std::vector<bpm::Break> breaks = {{1, 2, 2, 1, 0.0, {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0.4},
                                           {1, 3, 2, 1, 0.0, {0.0, 0.0, 0.0}, {0.0, 0.6, 0.8}, 0.4}};
@@ -89,6 +89,7 @@ TEST(BpmVtkUnit, CrackSegmentsIn3D) {
     }
     EXPECT_NEAR(std::sqrt(length2), 0.4, 1e-15);
     EXPECT_NEAR(along_normal, 0.0, 1e-15);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(back[k].normal[d], breaks[k].normal[d]);
   }
 }
 

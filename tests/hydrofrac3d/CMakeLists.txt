@@ -1,0 +1,11 @@
+# The quick case of examples/hydraulic_fracture_3d: the stand-in sample (in.stand_in_sample, the
+# interface of in.prepare3d) and in.hydrofrac3d on 1 and 2 ranks: mass balance, breakdown, ranks.
+bplbm_add_gtest(hydrofrac3d_quick_test SOURCES hydrofrac3d_test.cpp LABELS validation example mpi
+                TIMEOUT 300)
+set_tests_properties(hydrofrac3d_quick_test PROPERTIES PROCESSORS 2)
+target_compile_definitions(hydrofrac3d_quick_test PRIVATE
+  BPLBM_BINARY="$<TARGET_FILE:bplbm>" BPLBM_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+  BPLBM_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/hydrofrac3d_quick_test.d"
+  HYDROFRAC3D_EXAMPLE="${PROJECT_SOURCE_DIR}/examples/hydraulic_fracture_3d"
+  HYDROFRAC3D_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(hydrofrac3d_quick_test bplbm)
