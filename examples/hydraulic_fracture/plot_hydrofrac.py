@@ -38,30 +38,89 @@ def vtk_arrays(path):
     return arrays
 
 
-def crack_points(run):
-    """Contact points (segment midpoints) and break times of the newest file of post/cracks.pvd,
-    the crack series of fix bpm/bond (binary VTK, read with VTK's own reader)."""
+def read_cracks(run):
+    """The broken bonds of the newest file of post/cracks.pvd, the crack series of fix bpm/bond
+    (binary VTK, read with VTK's own reader): a list of (contact point, break time, contact
+    width, contact normal), the point being the segment's midpoint."""
     pvd = os.path.join(run, "post", "cracks.pvd")
     files = re.findall(r'file="([^"]+)"', open(pvd).read()) if os.path.exists(pvd) else []
     if not files:
-        return [], [], []
+        return []
     try:
         from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
     except ImportError:
         print("plot_hydrofrac.py: no VTK for Python (python3-vtk9): crack map without cracks")
-        return [], [], []
+        return []
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(run, "post", files[-1]))
     reader.Update()
     data = reader.GetOutput()
-    times = data.GetCellData().GetArray("time")
-    xs, ys, ts = [], [], []
+    cells = data.GetCellData()
+    times, widths, normals = (cells.GetArray(name) for name in ("time", "width", "normal"))
+    cracks = []
     for k in range(data.GetNumberOfCells()):
         a, b = data.GetPoint(2 * k), data.GetPoint(2 * k + 1)
-        xs.append(0.5 * (a[0] + b[0]))
-        ys.append(0.5 * (a[1] + b[1]))
-        ts.append(times.GetTuple1(k))
-    return xs, ys, ts
+        point = tuple(0.5 * (a[d] + b[d]) for d in range(3))
+        normal = normals.GetTuple3(k) if normals else (0.0, 0.0, 0.0)
+        cracks.append((point, times.GetTuple1(k), widths.GetTuple1(k), normal))
+    return cracks
+
+
+def read_breaks(run):
+    """The rows of breaks.txt (columns: t, pressure, injected volume, intact, tensile, shear,
+    fluid mass, density deviation, peak pressure, drained volume)."""
+    return [list(map(float, line.split())) for line in open(os.path.join(run, "breaks.txt"))
+            if line.strip() and not line.startswith("#")]
+
+
+def plot_pressure(run, rows, pressure_label, volume_label, volume_scale):
+    """pressure.png: the injection pressure and the injected volume (times volume_scale) against
+    the injection time, the peak marked; returns the peak's row index."""
+    t = [r[0] for r in rows]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(t, [r[1] for r in rows], color="tab:blue")
+    ax.set_xlabel("injection time [s]")
+    ax.set_ylabel(pressure_label, color="tab:blue")
+    vol = ax.twinx()
+    vol.plot(t, [r[2] * volume_scale for r in rows], color="tab:orange")
+    vol.set_ylabel(volume_label, color="tab:orange")
+    peak = max(range(len(rows)), key=lambda k: rows[k][1])
+    ax.axvline(t[peak], color="grey", lw=0.8, ls="--")
+    ax.set_title("breakdown: %.0f Pa at t = %.4f s" % (rows[peak][1], t[peak]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "pressure.png"), dpi=120)
+    plt.close(fig)
+    return peak
+
+
+def plot_bonds(run, rows, peak):
+    """bonds.png: bonds broken in tension and in shear against the injection time."""
+    t = [r[0] for r in rows]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(t, [r[4] for r in rows], label="tension")
+    ax.plot(t, [r[5] for r in rows], label="shear")
+    ax.axvline(t[peak], color="grey", lw=0.8, ls="--", label="pressure peak")
+    ax.set_xlabel("injection time [s]")
+    ax.set_ylabel("broken bonds")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "bonds.png"), dpi=120)
+    plt.close(fig)
+
+
+def grain_dumps(run, dt):
+    """The grain dumps post/grains_<step>.vtp in step order; writes post/grains.pvd, their
+    ParaView time series (time = step times the DEM time step dt)."""
+    dumps = sorted(glob.glob(os.path.join(run, "post", "grains_[0-9]*.vtp")),
+                   key=lambda p: int(re.search(r"_(\d+)\.vtp$", p).group(1)))
+    if dumps:
+        entries = "".join('    <DataSet timestep="%g" file="%s"/>\n'
+                          % (int(re.search(r"_(\d+)\.vtp$", p).group(1)) * dt,
+                             os.path.basename(p)) for p in dumps)
+        write_atomically(os.path.join(run, "post", "grains.pvd"),
+                         '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                         "  <Collection>\n" + entries + "  </Collection>\n</VTKFile>\n")
+    return dumps
 
 
 def write_atomically(path, text):
@@ -73,50 +132,21 @@ def write_atomically(path, text):
 def main():
     run = sys.argv[1] if len(sys.argv) > 1 else "."
     dt = float(sys.argv[2]) if len(sys.argv) > 2 else 2.0e-5
-    rows = [list(map(float, line.split())) for line in open(os.path.join(run, "breaks.txt"))
-            if line.strip() and not line.startswith("#")]
-    t = [r[0] for r in rows]
-
-    fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(t, [r[1] for r in rows], color="tab:blue")
-    ax.set_xlabel("injection time [s]")
-    ax.set_ylabel("borehole pressure [Pa]", color="tab:blue")
-    vol = ax.twinx()
-    vol.plot(t, [r[2] * 1e6 for r in rows], color="tab:orange")
-    vol.set_ylabel("injected volume [cm^3 per m thickness]", color="tab:orange")
-    peak = max(range(len(rows)), key=lambda k: rows[k][1])
-    ax.axvline(t[peak], color="grey", lw=0.8, ls="--")
-    ax.set_title("breakdown: %.0f Pa at t = %.4f s" % (rows[peak][1], t[peak]))
-    fig.tight_layout()
-    fig.savefig(os.path.join(run, "pressure.png"), dpi=120)
-
-    fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(t, [r[4] for r in rows], label="tension")
-    ax.plot(t, [r[5] for r in rows], label="shear")
-    ax.axvline(t[peak], color="grey", lw=0.8, ls="--", label="pressure peak")
-    ax.set_xlabel("injection time [s]")
-    ax.set_ylabel("broken bonds")
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(run, "bonds.png"), dpi=120)
-
-    dumps = sorted(glob.glob(os.path.join(run, "post", "grains_[0-9]*.vtp")),
-                   key=lambda p: int(re.search(r"_(\d+)\.vtp$", p).group(1)))
+    rows = read_breaks(run)
+    peak = plot_pressure(run, rows, "borehole pressure [Pa]",
+                         "injected volume [cm^3 per m thickness]", 1e6)
+    plot_bonds(run, rows, peak)
+    dumps = grain_dumps(run, dt)
     if dumps:
-        entries = "".join('    <DataSet timestep="%g" file="%s"/>\n'
-                          % (int(re.search(r"_(\d+)\.vtp$", p).group(1)) * dt,
-                             os.path.basename(p)) for p in dumps)
-        write_atomically(os.path.join(run, "post", "grains.pvd"),
-                         '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
-                         "  <Collection>\n" + entries + "  </Collection>\n</VTKFile>\n")
         grains = vtk_arrays(dumps[-1])
         fig, ax = plt.subplots(figsize=(7, 6))
         xs, ys, rs = grains["Points"][0::3], grains["Points"][1::3], grains["radius"]
         ax.add_collection(PatchCollection([Circle((x, y), r) for x, y, r in zip(xs, ys, rs)],
                                           facecolor="0.85", edgecolor="0.6", linewidth=0.3))
-        cx, cy, ct = crack_points(run)
-        if cx:
-            sc = ax.scatter(cx, cy, c=ct, s=8, cmap="plasma", zorder=3)
+        cracks = read_cracks(run)
+        if cracks:
+            sc = ax.scatter([c[0][0] for c in cracks], [c[0][1] for c in cracks],
+                            c=[c[1] for c in cracks], s=8, cmap="plasma", zorder=3)
             fig.colorbar(sc, ax=ax, label="break time [s] (LIGGGHTS time of the run)")
         ax.set_aspect("equal")
         ax.autoscale_view()
