@@ -22,6 +22,7 @@ benchmarks=(
   "$b/bench/cavity3d 128 200"                     # lid-driven cavity 128^3 in MLUPS (all threads)
   "mpirun --allow-run-as-root --oversubscribe -np 2 -x OMP_NUM_THREADS=1 $b/bench/cavity3d 128 200"
   "$root/bench/hydrofrac_quick.sh --bplbm $b/bplbm"  # coupled run: time split, 1 vs 2 ranks
+  "$root/bench/hydrofrac3d_quick.sh --bplbm $b/bplbm"  # coupled 3D run: time split
 )
 status=0
 for cmd in "${benchmarks[@]}"; do
