@@ -24,7 +24,7 @@ t_inject=$([ $quick -eq 1 ] && echo 0.0034 || echo 0.0045)
 (cd "$work" && "$bplbm" -in "$root/tests/hydrofrac3d/in.stand_in_sample" -var R_sample 5.0e-3 \
    -var r_cavity 1.6e-3 -log none > sample.txt 2>&1) || { tail -n 20 "$work/sample.txt" >&2; exit 1; }
 (cd "$work" && OMP_NUM_THREADS=1 "$bplbm" -in "$root/examples/hydraulic_fracture_3d/in.hydrofrac3d" \
-   -var sample "$work/sample3d.restart" -var t_inject "$t_inject" -var out_every 100000 -log none \
+   -var sample "$work/sample3d.restart" -var dx 2.5e-4 -var t_inject "$t_inject" -var out_every 100000 -log none \
    > screen.txt 2>&1) || { tail -n 20 "$work/screen.txt" >&2; exit 1; }
 awk -v t_inject="$t_inject" '
   /^Loop time of/ { loop = $4 }

@@ -7,7 +7,7 @@ readers and the history plots of ../hydraulic_fracture/plot_hydrofrac.py.
   crack_map.png  the broken bonds in three projections (xy, xz, yz): each a disc of its contact
                  width in its contact plane (an ellipse in projection), coloured by break time;
                  the crack-plane normal and planarity of compute bpm/cracks (cracks.txt) in the
-                 title; the sample's outline and the cavity as circles
+                 title; the outline of the sample and its cavity (first grain dump) as circles
 
 Also writes post/grains.pvd, the ParaView time series of the grain dumps (post/grains_*.vtp).
 Run: /usr/bin/python3 plot_hydrofrac3d.py [run directory] [DEM time step, default 2e-5]
@@ -52,7 +52,7 @@ def last_crack_summary(run):
 
 def crack_map(run, dumps):
     """crack_map.png: the three projections of the broken bonds."""
-    grains = shared.vtk_arrays(dumps[-1]) if dumps else None
+    grains = shared.vtk_arrays(dumps[0]) if dumps else None  # the sample before injection
     cracks = shared.read_cracks(run)
     fig, axes = plt.subplots(1, 3, figsize=(15, 5.2), layout="constrained")
     extent = 0.0

@@ -25,8 +25,8 @@ const std::string kExample = HYDROFRAC3D_EXAMPLE;
 const std::string kStandIn = HYDROFRAC3D_TESTS "/in.stand_in_sample";
 const double kRhoFluid = 1000.0;  // in.hydrofrac3d's default
 const double kRate = 5.0e-7;      // its default injection rate q [m^3/s]
-// The quick case: 536 grains in a ball of 5 mm, cavity 1.6 mm (box 50^3 cells), injected until
-// just after breakdown (at about 4 ms), no VTK output.
+// The quick case: 536 grains in a ball of 5 mm, cavity 1.6 mm, lattice 2.5e-4 (50^3 cells),
+// injected until just after breakdown (at about 4 ms), no VTK output.
 const bplbm_test::Vars kSample = {{"R_sample", "5.0e-3"}, {"r_cavity", "1.6e-3"}};
 const char* kInjectTime = "0.0045";
 
@@ -76,9 +76,12 @@ class Hydrofrac3d : public ::testing::Test {
     static bplbm_test::Run runs[3];
     static bool done[3] = {false, false, false};
     if (!done[ranks]) {
-      runs[ranks] = run_bplbm(
-          "quick_np" + std::to_string(ranks), kExample + "/in.hydrofrac3d",
-          {{"sample", sample_}, {"t_inject", kInjectTime}, {"out_every", "100000"}}, ranks);
+      runs[ranks] = run_bplbm("quick_np" + std::to_string(ranks), kExample + "/in.hydrofrac3d",
+                              {{"sample", sample_},
+                               {"dx", "2.5e-4"},
+                               {"t_inject", kInjectTime},
+                               {"out_every", "100000"}},
+                              ranks);
       done[ranks] = true;
     }
     return runs[ranks];
@@ -127,9 +130,12 @@ TEST_F(Hydrofrac3d, FluidMassBalanceDrained) {
 TEST_F(Hydrofrac3d, FluidMassBalanceClosed) {
   ASSERT_EQ(sample_run_.status, 0) << tail(sample_run_.text);
   const bplbm::Stopwatch clock;
-  const auto run = run_bplbm(
-      "closed", kExample + "/in.hydrofrac3d",
-      {{"sample", sample_}, {"t_inject", "0.001"}, {"out_every", "100000"}, {"drained", "0"}});
+  const auto run = run_bplbm("closed", kExample + "/in.hydrofrac3d",
+                             {{"sample", sample_},
+                              {"dx", "2.5e-4"},
+                              {"t_inject", "0.001"},
+                              {"out_every", "100000"},
+                              {"drained", "0"}});
   ASSERT_EQ(run.status, 0) << tail(run.text);
   const auto rows = read_table(run.dir + "/breaks.txt");
   ASSERT_GT(rows.size(), 2u);
