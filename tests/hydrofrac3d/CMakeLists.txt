@@ -9,3 +9,17 @@ target_compile_definitions(hydrofrac3d_quick_test PRIVATE
   HYDROFRAC3D_EXAMPLE="${PROJECT_SOURCE_DIR}/examples/hydraulic_fracture_3d"
   HYDROFRAC3D_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(hydrofrac3d_quick_test bplbm)
+
+# Bad input of in.hydrofrac3d: a sample without a cavity stops with an ERROR naming it.
+foreach(np 1 2)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/bad_no_cavity_np${np})  # it writes a sample and post/
+  file(MAKE_DIRECTORY ${dir})
+  add_test(NAME hydrofrac3d_bad_no_cavity_np${np} WORKING_DIRECTORY ${dir}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/liggghts/expect_error.sh --np ${np}
+                   --mpiexec ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:bplbm>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bad/in.no_cavity "no cavity at the origin"
+                   -var tests ${CMAKE_CURRENT_SOURCE_DIR}
+                   -var example ${PROJECT_SOURCE_DIR}/examples/hydraulic_fracture_3d)
+  set_tests_properties(hydrofrac3d_bad_no_cavity_np${np} PROPERTIES LABELS "unit;mpi" TIMEOUT 120
+                       PROCESSORS ${np})
+endforeach()
