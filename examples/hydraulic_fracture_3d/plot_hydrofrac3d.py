@@ -68,10 +68,10 @@ def crack_map(run, dumps):
     collection = None
     for ax, (a, b, view) in zip(axes, PROJECTIONS):
         if grains:
-            ax.add_patch(Circle((0, 0), MM * extent, fill=False, color="0.5", lw=0.8))
+            ax.add_patch(Circle((0, 0), MM * extent, fill=False, color="0.3", lw=0.8, zorder=3))
             if cavity > 0:
-                ax.add_patch(Circle((0, 0), MM * cavity, fill=False, color="0.5", lw=0.8,
-                                    ls="--"))
+                ax.add_patch(Circle((0, 0), MM * cavity, fill=False, color="0.3", lw=1.0,
+                                    ls="--", zorder=3))
         if cracks:
             discs = [projected_disc(c[3], MM * c[2], a, b, view) for c in cracks]
             collection = EllipseCollection(
