@@ -19,15 +19,12 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include "bplbm_run.hpp"
+#include "breaks_table.hpp"
 #include "validation_result.hpp"
 
 namespace {
 
-using bplbm_test::numbers_after;
-using bplbm_test::read_table;
-using bplbm_test::read_text;
-using bplbm_test::run_bplbm;
-using bplbm_test::tail;
+using namespace bplbm_test;
 
 const std::string kExample = HYDROFRAC_EXAMPLE;
 // Settings of the quick case (slower injection and shorter than the default, no VTK output).
@@ -46,20 +43,6 @@ bplbm_test::Vars quick_with(const bplbm_test::Vars& extra) {
   vars.insert(vars.end(), extra.begin(), extra.end());
   return vars;
 }
-
-// Columns of breaks.txt.
-enum Column {
-  kTime,
-  kPressure,
-  kInjected,
-  kIntact,
-  kTensile,
-  kShear,
-  kFluidMass,
-  kDeviation,
-  kPeakPressure,
-  kOutflow
-};
 
 struct Orientation {
   int cracks = 0;
@@ -156,14 +139,6 @@ class Hydrofrac : public ::testing::Test {
   static std::string sample_, solid_sample_;  // with and without the borehole
   static double prepare_s_;
 };
-
-// The peak of the borehole pressure in breaks.txt: its row.
-std::size_t peak_row(const std::vector<std::vector<double>>& rows) {
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k][kPressure] > rows[peak][kPressure]) peak = k;
-  return peak;
-}
 
 bplbm_test::Run Hydrofrac::prepared_;
 std::string Hydrofrac::sample_;

@@ -13,13 +13,12 @@
 #include <vector>
 
 #include "bplbm_run.hpp"
+#include "breaks_table.hpp"
 #include "validation_result.hpp"
 
 namespace {
 
-using bplbm_test::read_table;
-using bplbm_test::run_bplbm;
-using bplbm_test::tail;
+using namespace bplbm_test;
 
 const std::string kExample = HYDROFRAC3D_EXAMPLE;
 const std::string kStandIn = HYDROFRAC3D_TESTS "/in.stand_in_sample";
@@ -30,30 +29,8 @@ const double kRate = 5.0e-7;      // its default injection rate q [m^3/s]
 const bplbm_test::Vars kSample = {{"R_sample", "5.0e-3"}, {"r_cavity", "1.6e-3"}};
 const char* kInjectTime = "0.0045";
 
-// Columns of breaks.txt (those of the 2D in.hydrofrac).
-enum Column {
-  kTime,
-  kPressure,
-  kInjected,
-  kIntact,
-  kTensile,
-  kShear,
-  kFluidMass,
-  kDeviation,
-  kPeakPressure,
-  kOutflow
-};
-
 double broken(const std::vector<double>& row) {
   return row[kTensile] + row[kShear];
-}
-
-// The row of the peak of the cavity pressure.
-std::size_t peak_row(const std::vector<std::vector<double>>& rows) {
-  std::size_t peak = 0;
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k][kPressure] > rows[peak][kPressure]) peak = k;
-  return peak;
 }
 
 // The last row at or before time t (the first row if none).
