@@ -234,9 +234,25 @@ void FixStressBoundary::post_force(int) {
   if ((update->ntimestep - start_step_) % every_ == 0) find_boundary_grains();
   gather_boundary_positions();
   const double volume = stress::enclosed_volume(bx_, facets_, dimension_, thickness_);
-  measure_ = dimension_ == 3 ? volume : volume / thickness_;
+  if (!(volume > 0.0)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "Fix stress/boundary: the surface through the %d boundary grains of group %s "
+                  "encloses no volume (%g): check the group and the centre",
+                  int(first_vertex_.size()), group->names[igroup], volume);
+    error->all(FLERR, msg);
+  }
+  // 3D: loads scaled so that their mean stress over the smooth surface's volume is sigma
+  double scale = 1.0;
+  if (dimension_ == 3) {
+    facet_volume_ = volume;
+    measure_ = stress::smooth_volume({centre_[0], centre_[1], centre_[2]}, bx_, facets_);
+    scale = measure_ / volume;
+  } else {
+    measure_ = facet_volume_ = volume / thickness_;
+  }
   factor_ = stress::ramp_factor(double(update->ntimestep - start_step_) * update->dt, ramp_);
-  stress::boundary_forces(factor_ * sigma_, bx_, facets_, dimension_, thickness_, force_);
+  stress::boundary_forces((scale * factor_) * sigma_, bx_, facets_, dimension_, thickness_, force_);
   double** f = atom->f;
   for (std::size_t k = 0; k < vertex_tags_.size(); ++k) {
     const int i = atom->map(vertex_tags_[k]);
@@ -286,7 +302,7 @@ double FixStressBoundary::measure_fraction() {
     if (comm->me == 0) local += stress::boundary_disc_area_inside(bx_, br_);
   }
   MPI_Allreduce(&local, &inside, 1, MPI_DOUBLE, MPI_SUM, world);
-  fraction_ = measure_ > 0.0 ? inside / measure_ : 0.0;
+  fraction_ = facet_volume_ > 0.0 ? inside / facet_volume_ : 0.0;
   fraction_step_ = update->ntimestep;
   return fraction_;
 }

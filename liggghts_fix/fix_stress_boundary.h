@@ -57,7 +57,8 @@ class FixStressBoundary : public Fix {
   std::vector<bplbm::stress::Vec3> bx_, force_;
   std::vector<double> br_;
   std::vector<int> first_vertex_;  // the first vertex of each distinct boundary grain
-  double measure_ = 0.0;           // area (2D) or volume (3D) inside the surface
+  double measure_ = 0.0;           // area (2D) or volume (3D; of the smooth surface) of the sample
+  double facet_volume_ = 0.0;      // area (2D) or volume (3D) inside the facets
   double factor_ = 0.0;            // current ramp factor
   double fraction_ = 0.0;          // area / volume fraction inside the surface,
   bigint fraction_step_ = -1;      //   measured at this step

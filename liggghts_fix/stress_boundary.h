@@ -15,6 +15,9 @@
 // static equilibrium (Love-Weber, e.g. Christoffersen et al. 1981) is the applied one, whatever
 // the shape of the surface. A grain may be the vertex of several facets and, in 3D, of several
 // bins (cube_sphere.h fills an empty bin with a neighbour's grain): its load is the sum.
+// In 3D the fix scales the loads by V_s / V (smooth_volume below), so that their mean stress over
+// the volume V_s of the smooth surface through the boundary grains is sigma: the net force and
+// torque stay zero.
 // Sign convention of LIGGGHTS: compression is negative.
 #ifndef BPLBM_STRESS_BOUNDARY_H
 #define BPLBM_STRESS_BOUNDARY_H
@@ -235,6 +238,26 @@ inline double vertex_inside_fraction(const Vec3& p, int grain, const std::vector
     omega += solid_angle(p, x[t.v[0]], x[t.v[1]], x[t.v[2]]);
   }
   return omega / (4.0 * kPi);
+}
+
+// 3D: the volume inside the surface through the vertices x (star-shaped about the centre c) with
+// each flat triangle replaced by the patch over its solid angle Omega_T (seen from c) at the mean
+// cube of its vertices' distances from c: sum_T Omega_T (r_a^3 + r_b^3 + r_c^3) / 9 (exact for
+// vertices on a sphere). The grains of the outer layer between the boundary grains fill the
+// sample out to about this surface, beyond the flat triangles, which cut chords (about 5% of the
+// volume of a ball of 1500 grains on 216 bins).
+inline double smooth_volume(const Vec3& c, const std::vector<Vec3>& x,
+                            const std::vector<Facet>& triangles) {
+  double volume = 0.0;
+  for (const Facet& t : triangles) {
+    double cubes = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const double r = norm(x[t.v[j]] - c);
+      cubes += r * r * r;
+    }
+    volume += solid_angle(c, x[t.v[0]], x[t.v[1]], x[t.v[2]]) * cubes / 9.0;
+  }
+  return volume;
 }
 
 // Linear ramp factor min(1, t / t_ramp) (1 when t_ramp <= 0).

@@ -1,7 +1,9 @@
-// The 3D sample of examples/hydraulic_fracture_3d: in.prepare3d (quick: about 1500 spheres) once,
-// then its packing report, and the 3D stress boundary on the bonded sample before the cavity is
-// carved (tests/hydrofrac/in.stress3d): under a triaxial stress with principal axes turned away
-// from x, y, z the Love-Weber mean stress of an inner ball is the applied stress.
+// The 3D sample of examples/hydraulic_fracture_3d: in.prepare3d (about 3000 spheres) once, then
+// its packing report, and the 3D stress boundary on the bonded sample before the cavity is carved
+// (tests/hydrofrac/in.stress3d): under a triaxial stress with principal axes turned away from x,
+// y, z the Love-Weber mean stress of an inner ball is the applied stress. 3000 grains, not the
+// 1500 of the quickest sample: the interior mean of a packing scatters from packing to packing
+// (VALIDATION.md, 3D stress boundary: up to 8% per component at 1500 grains, 3.6% at 3000).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,14 +21,14 @@ using bplbm_test::run_bplbm;
 using bplbm_test::tail;
 
 const std::string kExample = HYDROFRAC3D_EXAMPLE;
-const std::string kQuickGrains = "1500";
+const std::string kGrains = "3000";
 
 class Hydrofrac3d : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     setenv("OMP_NUM_THREADS", "1", 1);
     const bplbm::Stopwatch clock;
-    prepared_ = run_bplbm("prepare3d", kExample + "/in.prepare3d", {{"n_grains", kQuickGrains}});
+    prepared_ = run_bplbm("prepare3d", kExample + "/in.prepare3d", {{"n_grains", kGrains}});
     prepare_s_ = clock.seconds();
     solid_sample_ = prepared_.dir + "/sample3d_solid.restart";
   }
@@ -56,7 +58,7 @@ TEST_F(Hydrofrac3d, SamplePackingIsDenseAndUnloaded) {
                                      0.75, prepare_s_));
   EXPECT_TRUE(bplbm::report_absolute("hydrofrac3d_sample_packing", "locked_in_ratio", v[4], 0.0,
                                      0.05, prepare_s_));
-  EXPECT_GT(v[2], 0.9 * std::stod(kQuickGrains));
+  EXPECT_GT(v[2], 0.9 * std::stod(kGrains));
   // sample_cavity radius RC sample_radius RS grains N: the cavity is r_cavity_ratio (0.2) of the
   // sample radius and takes out a few grains
   const std::vector<double> c = numbers_after(prepared_.text, "sample_cavity radius");
@@ -67,14 +69,11 @@ TEST_F(Hydrofrac3d, SamplePackingIsDenseAndUnloaded) {
 
 // The stress boundary in 3D: S1 = -6e5 along (4, 3, 3), S2 = -3e5 along (-3, 0, 4), S3 = -2e5
 // (ratios 2 and 1.5; every component of sigma non-zero), the boundary grains found once at the
-// start, none of the (strong) bonds broken. Asserted: the Love-Weber mean stress of the whole
-// sample (compute stress/atom summed over all grains, over the volume of the boundary surface) is
-// the applied stress within 0.5% per component (the identity of the loads in static equilibrium;
-// measured to 1e-4). Reported against 5% (the "pass" field of each JSON line): the mean stress of
-// the inner ball (0.7 of the equivalent radius; each grain weighted by the part of its ball in
-// it), which on this quick sample (R about 7 mean diameters) is 2-7% below the applied stress
-// (VALIDATION.md, 3D stress boundary): the outer layer carries more than its share.
-TEST_F(Hydrofrac3d, StressBoundaryHoldsTheSample) {
+// start, none of the (strong) bonds broken. The mean stress of the grains in the inner ball (0.7
+// of the equivalent radius; each grain weighted by the part of its ball in it) holds each of the
+// six components within 5% of the applied one, and the whole sample's (over the volume of the
+// smooth boundary surface) within 0.5% (the loads' identity in static equilibrium).
+TEST_F(Hydrofrac3d, StressBoundaryHoldsTheInterior) {
   ASSERT_EQ(prepared_.status, 0) << tail(prepared_.text);
   const bplbm::Stopwatch clock;
   const auto run = run_bplbm("stress3d", std::string(HYDROFRAC_TESTS) + "/in.stress3d",
@@ -95,13 +94,12 @@ TEST_F(Hydrofrac3d, StressBoundaryHoldsTheSample) {
         "hydrofrac3d_stress_boundary", std::string("sample_mean_stress_") + component[c], whole[c],
         v[c], 0.005, clock.seconds(),
         bplbm::JsonLine(load).add("region", "whole sample over the boundary surface")));
-    bplbm::report_relative("hydrofrac3d_stress_boundary",
-                           std::string("interior_mean_stress_") + component[c], v[6 + c], v[c],
-                           0.05, clock.seconds(),
-                           bplbm::JsonLine(load)
-                               .add("region", "ball of 0.7 of the equivalent radius")
-                               .add("boundary_grains", v[12])
-                               .add("judged", "reported, not asserted (see the test's comment)"));
+    EXPECT_TRUE(bplbm::report_relative(
+        "hydrofrac3d_stress_boundary", std::string("interior_mean_stress_") + component[c],
+        v[6 + c], v[c], 0.05, clock.seconds(),
+        bplbm::JsonLine(load)
+            .add("region", "ball of 0.7 of the equivalent radius, sample without cavity")
+            .add("boundary_grains", v[12])));
   }
 }
 

@@ -372,3 +372,31 @@ TEST(CubeSphere, GrainFractionInsideIsCutByTheSurface) {
   EXPECT_NEAR(st::grain_fraction_inside(Vec3{0.1, 0.05, 0.97} + shift, 0.1, shift, sphere, moved),
               st::ball_fraction_inside(0.03, 0.1), 1e-14);
 }
+
+// The smooth volume through the vertices: exact on a sphere (any bins, any centre), larger than
+// the triangles' volume there (they cut chords), and the loads scaled by V_s / V carry sigma over
+// V_s with zero net force and torque.
+TEST(StressBoundary, SmoothVolumeThroughTheVertices) {
+  const Vec3 c{0.3, -0.1, 0.2};
+  for (int n : {1, 3, 6}) {
+    const st::CubeSphere sphere(n);
+    std::vector<Vec3> x;
+    for (int b = 0; b < sphere.size(); ++b) x.push_back(c + 2.0 * sphere.centre_direction(b));
+    const double vs = st::smooth_volume(c, x, sphere.triangles());
+    EXPECT_NEAR(vs, 4.0 / 3.0 * kPi * 8.0, 1e-12 * vs) << "n = " << n;
+    EXPECT_GT(vs, st::enclosed_volume(x, sphere.triangles(), 3, 1.0));
+  }
+  const st::CubeSphere sphere(4);
+  const std::vector<Vec3> x = random_ball(sphere, c, 1.0, 9u);
+  const double vs = st::smooth_volume(c, x, sphere.triangles());
+  const double v = st::enclosed_volume(x, sphere.triangles(), 3, 1.0);
+  st::Stress sigma;
+  ASSERT_EQ(st::from_principal(-3.0, -2.0, -1.0, {1, 2, 0}, {-2, 1, 3}, sigma), "");
+  std::vector<Vec3> f;
+  st::boundary_forces((vs / v) * sigma, x, sphere.triangles(), 3, 1.0, f);
+  const st::Stress m = st::mean_stress_of_loads(x, f, vs);
+  EXPECT_NEAR(m.xx, sigma.xx, 1e-12);
+  EXPECT_NEAR(m.zz, sigma.zz, 1e-12);
+  EXPECT_NEAR(m.xy, sigma.xy, 1e-12);
+  EXPECT_NEAR(m.yz, sigma.yz, 1e-12);
+}
