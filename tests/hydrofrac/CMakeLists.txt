@@ -27,6 +27,7 @@ target_compile_definitions(hydrofrac3d_stress_test PRIVATE
   HYDROFRAC3D_EXAMPLE="${PROJECT_SOURCE_DIR}/examples/hydraulic_fracture_3d"
   HYDROFRAC_TESTS="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(hydrofrac3d_stress_test bplbm)
+target_link_libraries(hydrofrac3d_stress_test PRIVATE VTK::CommonDataModel VTK::IOXML)
 
 # Bad input of fix stress/boundary: a clear ERROR naming the value, on 1 and 2 ranks.
 set(HYDROFRAC_BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)

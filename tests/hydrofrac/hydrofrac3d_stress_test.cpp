@@ -11,17 +11,60 @@
 #include <string>
 #include <vector>
 
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
 #include "bplbm_run.hpp"
 #include "validation_result.hpp"
 
 namespace {
 
 using bplbm_test::numbers_after;
+using bplbm_test::read_text;
 using bplbm_test::run_bplbm;
 using bplbm_test::tail;
 
 const std::string kExample = HYDROFRAC3D_EXAMPLE;
 const std::string kGrains = "3000";
+
+// Fabric anisotropy of the bond directions n of the last file of a fix bpm/bond intact-bond
+// series (line k joins points 2k and 2k + 1): |F_1 - F_3| / (tr F / 3) of F = mean n (x) n from
+// the deviator's norm, sqrt(3/2) |F - tr F I / 3| (exactly |F_1 - F_3| for an axisymmetric F), -1
+// if there are none. 3 / sqrt(N) on average for N independent random directions.
+double fabric_anisotropy_3d(const std::string& pvd) {
+  const std::string text = read_text(pvd);
+  const std::size_t at = text.rfind("file=\"");
+  if (at == std::string::npos) return -1.0;
+  const std::size_t begin = at + 6, end = text.find('"', begin);
+  const std::string vtp = pvd.substr(0, pvd.rfind('/') + 1) + text.substr(begin, end - begin);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  if (!reader->CanReadFile(vtp.c_str())) return -1.0;
+  reader->SetFileName(vtp.c_str());
+  reader->Update();
+  vtkPoints* points = reader->GetOutput()->GetPoints();
+  if (!points || points->GetNumberOfPoints() < 2) return -1.0;
+  double f[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  const vtkIdType n = points->GetNumberOfPoints() / 2;
+  for (vtkIdType k = 0; k < n; ++k) {
+    double a[3], b[3], d[3];
+    points->GetPoint(2 * k, a);
+    points->GetPoint(2 * k + 1, b);
+    for (int i = 0; i < 3; ++i) d[i] = b[i] - a[i];
+    const double l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) f[i][j] += d[i] * d[j] / l2 / n;
+  }
+  const double mean = (f[0][0] + f[1][1] + f[2][2]) / 3.0;
+  double dev2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double dij = f[i][j] - (i == j ? mean : 0.0);
+      dev2 += dij * dij;
+    }
+  return std::sqrt(1.5 * dev2) / mean;
+}
 
 class Hydrofrac3d : public ::testing::Test {
  protected:
@@ -58,6 +101,11 @@ TEST_F(Hydrofrac3d, SamplePackingIsDenseAndUnloaded) {
                                      0.75, prepare_s_));
   EXPECT_TRUE(bplbm::report_absolute("hydrofrac3d_sample_packing", "locked_in_ratio", v[4], 0.0,
                                      0.05, prepare_s_));
+  // isotropy: 3 / sqrt(N) = 0.03 for as many independent random directions as the about 9000
+  // bonds of 3000 grains (the contacts of a packing scatter less)
+  EXPECT_TRUE(bplbm::report_absolute("hydrofrac3d_sample_packing", "fabric_anisotropy",
+                                     fabric_anisotropy_3d(prepared_.dir + "/sample3d_bonds.pvd"),
+                                     0.0, 0.1, prepare_s_));
   EXPECT_GT(v[2], 0.9 * std::stod(kGrains));
   // sample_cavity radius RC sample_radius RS grains N: the cavity is r_cavity_ratio (0.2) of the
   // sample radius and takes out a few grains
