@@ -3,8 +3,9 @@
 //
 // Bins: the equiangular cube-sphere of n x n cells per face of the cube [-1, 1]^3 (6 n^2 bins; a
 // direction belongs to the face of its largest component, and on it to the cell of the angles
-// atan(u), atan(v) of its face coordinates in n equal steps of [-pi/4, pi/4]); its cells differ
-// in solid angle by at most a factor of about 1.4 (Ronchi et al. 1996).
+// atan(u), atan(v) of its face coordinates in n equal steps of [-pi/4, pi/4]; Ronchi et al.
+// 1996); its cells differ in solid angle by a factor of at most 1.20 for n = 4, 1.25 for n = 6,
+// 1.34 for n = 14 (the spherical rectangles' areas), less than sqrt 2 for any n.
 // Surface: the dual of the cell grid. Every grid point of the cube's surface is a corner of 4
 // cells (3 at the cube's corners); the polygon through those cells' centres, counter-clockwise
 // seen from outside, is split into triangles (a fan from its first cell). The triangles form a
