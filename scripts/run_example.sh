@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # scripts/run_example.sh [name] [bplbm options...]: installs missing dependencies, builds into
 # build/ and runs examples/<name> with bplbm (default: the default example below) in
-# out/<name>/. An example with an in.prepare runs it first (it writes the sample the main script
-# reads); one with a plot_*.py runs it afterwards with Debian's python3 (python3-matplotlib).
+# out/<name>/. An example with an in.prepare (in.prepare3d) runs it first (it writes the sample the
+# main script reads); one with a plot_*.py runs it afterwards with Debian's python3 (python3-matplotlib).
 # Prints where the ParaView-readable output and the PNGs went.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -12,7 +12,10 @@ name=${1:-$default_example}
 
 dir="$root/examples/$name"
 scripts=()
-for s in "$dir"/in.*; do [ "${s##*/}" = in.prepare ] || scripts+=("$s"); done
+prepare=""
+for s in "$dir"/in.*; do
+  case "${s##*/}" in in.prepare*) prepare=$s ;; *) scripts+=("$s") ;; esac
+done
 if [ ! -d "$dir" ] || [ ! -f "${scripts[0]}" ]; then
   echo "run_example: no example '$name'. Available:" >&2
   (cd "$root/examples" && ls -d */in.* */*/in.* 2>/dev/null | xargs -n1 dirname | sort -u | sed 's/^/  /') >&2
@@ -32,7 +35,7 @@ run_bplbm() {
     "$root/build/bplbm" -in "$@"
   fi
 }
-[ -f "$dir/in.prepare" ] && run_bplbm "$dir/in.prepare" -log log.prepare
+[ -n "$prepare" ] && run_bplbm "$prepare" -log log.prepare
 run_bplbm "${scripts[0]}" "$@"
 for plot in "$dir"/plot_*.py; do
   [ -f "$plot" ] || continue
