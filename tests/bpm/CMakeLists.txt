@@ -13,6 +13,8 @@ target_include_directories(bpm_contact_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/l
 bplbm_add_gtest(bpm_cracks_unit_test LABELS unit TIMEOUT 60
                 SOURCES cracks_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_cracks.cpp)
 target_include_directories(bpm_cracks_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/liggghts_fix)
+bplbm_add_gtest(bpm_elastic_analysis_unit_test SOURCES elastic_analysis_unit_test.cpp LABELS unit
+                TIMEOUT 60)
 if(BPLBM_WITH_VTK)
   bplbm_add_gtest(bpm_vtk_unit_test LABELS unit TIMEOUT 60
                   SOURCES vtk_unit_test.cpp ${PROJECT_SOURCE_DIR}/liggghts_fix/bpm_vtk.cpp
@@ -42,6 +44,9 @@ set_tests_properties(bpm_cracks_test PROPERTIES PROCESSORS 2)
 bpm_add_run_test(bpm_love_weber_test love_weber_test.cpp mpi validation)
 set_tests_properties(bpm_love_weber_test PROPERTIES PROCESSORS 2)
 bpm_add_run_test(bpm_elastic_test elastic_test.cpp validation)
+bpm_add_run_test(bpm_elastic3d_test elastic3d_test.cpp validation)
+target_compile_definitions(bpm_elastic3d_test PRIVATE
+                           BPM_EXAMPLES="${PROJECT_SOURCE_DIR}/examples/bpm")
 bpm_add_run_test(bpm_bond_store_test bond_store_test.cpp unit)
 bpm_add_run_test(bpm_brazilian_test brazilian_test.cpp validation)
 target_link_libraries(bpm_brazilian_test PRIVATE VTK::CommonDataModel VTK::IOXML)
