@@ -1,15 +1,20 @@
 // bpm3d_elastic_consistency: Young's modulus and Poisson ratio of a bonded random sphere cube
 // (examples/bpm/in.elastic3d_prepare) from two independent measurements of the same sample:
 //  1. unconfined uniaxial compression (in.elastic3d_compress): E = axial stress / axial strain,
-//     nu = -lateral strain / axial strain, strains from the affine fit to the grain positions of
-//     the core (a strain gauge in the middle of the cube), axial stress = platen force / cube
-//     cross-section; run at two strain rates to show it is quasi-static;
-//  2. the speeds Vp, Vs of plane P and S pulses (in.elastic3d_wave) through the same cube, with
-//     E and nu of isotropic elasticity (elastic_analysis.hpp). A plane pulse in a body much wider
-//     than its wavelength strains it uniaxially (no lateral strain: the material beside it
-//     moves alike), so Vp^2 = M / rho with the constrained modulus M = lambda + 2 G, not the bar
-//     modulus E of a rod thinner than the wavelength; the receivers sit in the central column,
-//     where the front passes before the free lateral faces' release reaches it.
+//     nu = -lateral strain / axial strain in the core (the central half of the cube, where the
+//     waves travel): strains from the affine fit to its grain positions (a strain gauge), stress
+//     its Love-Weber mean stress; run at two strain rates to show it is quasi-static. The platen
+//     force over the cross-section gives a lower E: the grain layers the preparation's walls
+//     ordered are looser (volume fraction 0.62 against 0.68 in the core) and softer;
+//  2. the speeds Vp, Vs of plane P and S step fronts (in.elastic3d_wave) through the same cube,
+//     with E and nu of isotropic elasticity (elastic_analysis.hpp) and the core's bulk density.
+//     A plane front in a body much wider than its wavelength strains it uniaxially (no lateral
+//     strain: the material beside it moves alike), so Vp^2 = M / rho with the constrained
+//     modulus M = lambda + 2 G, not the bar modulus E of a rod thinner than the wavelength; the
+//     receivers sit in the central column, where the front passes before the free lateral
+//     faces' release reaches it. The source step is short (5 us, a grain diameter of S
+//     wavelength): its front is dispersion-dominated (an Airy front), and its one-third point
+//     travels at the long-wave (continuum) speed whatever the rise time (el::front_arrival).
 // Pass: both E and nu agree within 10%.
 #include <gtest/gtest.h>
 
@@ -33,16 +38,16 @@ constexpr double kGrainDensity = 2500.0;  // rho_s of in.elastic3d_prepare
 constexpr double kStrainRate = 0.2;       // [1/s]; the check runs at half this rate too
 
 struct Compression {
-  double young = NAN, poisson = NAN;
-  double young_core = NAN;  // from the Love-Weber stress of the core instead of the platens
+  double young = NAN, poisson = NAN;  // from the core's Love-Weber stress and strains
+  double young_platen = NAN;          // from the platen force over the cross-section instead
   double axial_strain = NAN;
   int states = 0;
 };
 
-// E and nu of in.elastic3d_compress's output in `dir`: the axial stress (mean of the top and
-// bottom platen forces over the cross-section side^2) and the core's Love-Weber sigma_zz against
-// the core's axial strain, and its lateral strain against it, fitted over the states after the
-// first fifth of the loading (the start's ringing).
+// E and nu of in.elastic3d_compress's output: the core's Love-Weber sigma_zz (and, for
+// comparison, the mean platen force over the cross-section side^2) and the core's lateral strain
+// against its axial strain, fitted over the states after the first fifth of the loading (the
+// start's ringing).
 Compression analyse_compression(const bplbm_test::Run& run) {
   Compression c;
   const auto info = bplbm_test::numbers_after(run.text, "elastic3d_compress");
@@ -66,22 +71,22 @@ Compression analyse_compression(const bplbm_test::Run& run) {
   }
   c.states = static_cast<int>(axial.size());
   if (c.states < 5) return c;
-  c.young = -el::fit_line(axial, stress).slope;  // compressive stress, tension positive
-  c.young_core = el::fit_line(axial, stress_core).slope;
+  c.young = el::fit_line(axial, stress_core).slope;  // tension positive
+  c.young_platen = -el::fit_line(axial, stress).slope;
   c.poisson = -el::fit_line(axial, lateral).slope;
   c.axial_strain = axial.back();
   return c;
 }
 
 struct Wave {
-  double speed = NAN;
-  double residual = NAN;  // rms misfit of the arrival times [s]
-  double density = NAN;   // bulk density of the core
-  int grains = 0;         // receiver grains
+  double speed = NAN;       // of the front (one-third point of the step)
+  double speed_half = NAN;  // of the half-height point, for comparison
+  double density = NAN;     // bulk density of the core
 };
 
-// The front speed of in.elastic3d_wave's output: the times at which each receiver slab's mean
-// displacement reaches half the source step, fitted against the slabs' heights.
+// The front speed of in.elastic3d_wave's output: the arrival times of the step front at the
+// receiver slabs (el::front_arrival of their mean displacements) fitted against the slabs'
+// heights.
 Wave analyse_wave(const bplbm_test::Run& run) {
   Wave w;
   const auto info = bplbm_test::numbers_after(run.text, "elastic3d_wave");
@@ -91,17 +96,17 @@ Wave analyse_wave(const bplbm_test::Run& run) {
   const auto rows = bplbm_test::read_table(run.dir + "/wave.txt");
   std::vector<double> t;
   for (const auto& r : rows) t.push_back(r[0]);
-  std::vector<double> heights, arrivals;
+  std::vector<double> heights, arrivals, half;
   for (int s = 0; s < 6; ++s) {
     std::vector<double> u;
     for (const auto& r : rows) u.push_back(r.size() == 8 ? r[2 + s] : NAN);
     heights.push_back(info[3 + s]);
-    arrivals.push_back(el::crossing_time(t, u, 0.5 * u0));
-    w.grains += static_cast<int>(info[9 + s]);
+    arrivals.push_back(el::front_arrival(t, u, u0));
+    half.push_back(el::crossing_time(t, u, 0.5 * u0));
   }
   const el::LineFit fit = el::fit_line(heights, arrivals);
   w.speed = 1.0 / fit.slope;
-  w.residual = fit.rms_residual;
+  w.speed_half = 1.0 / el::fit_line(heights, half).slope;
   w.density = kGrainDensity * density[0] / density[1];
   return w;
 }
@@ -135,18 +140,53 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
   EXPECT_LT(relative(rates[0].young, rates[1].young), 0.1 * kTolerance);
   EXPECT_LT(relative(rates[0].poisson, rates[1].poisson), 0.1 * kTolerance);
 
-  // S: polarised along x, the column narrow across x (the faces normal to the polarisation
-  // release the shear) and wide along y (faces that a plane S wave leaves traction-free)
-  const auto p_run = bplbm_test::run_bplbm("wave_p", kExamples + "/in.elastic3d_wave",
-                                           {{"restart_file", restart}, {"axis", "3"}});
-  ASSERT_EQ(p_run.status, 0) << bplbm_test::tail(p_run.text);
-  const auto s_run = bplbm_test::run_bplbm(
-      "wave_s", kExamples + "/in.elastic3d_wave",
-      {{"restart_file", restart}, {"axis", "1"}, {"wx", "0.3"}, {"wy", "0.7"}});
-  ASSERT_EQ(s_run.status, 0) << bplbm_test::tail(s_run.text);
-  const Wave p = analyse_wave(p_run), s = analyse_wave(s_run);
-  ASSERT_TRUE(std::isfinite(p.speed) && std::isfinite(s.speed)) << "see " << p_run.dir;
-  const el::Isotropic wave = el::from_wave_speeds(p.density, p.speed, s.speed);
+  // Six pulses: from the bottom and from the top face, P and S polarised along x and along y; the
+  // speeds are averaged over the two faces (and polarisations). An S column is narrow across its
+  // polarisation and wide along the other lateral axis: a plane S wave leaves the faces parallel
+  // to its polarisation traction-free, but the two faces normal to it must shed its shear stress.
+  // That release starts where the source meets them and runs at Vp, so it reaches the column
+  // (a = 0.35 L from those faces) at height z before the S front only above
+  // z = a / sqrt((Vp/Vs)^2 - 1), about 0.3 L: the S slabs lie between 0.06 L (above the source
+  // layer) and 0.31 L; the P slabs, which the lateral release reaches after the front, between
+  // 0.15 L and 0.51 L.
+  struct Pulse {
+    const char* axis;
+    const char* wx;
+    const char* wy;
+    const char* z_first;
+    const char* slab_frac;
+  };
+  const Pulse pulses[3] = {
+      {"3", "0.3", "0.3", "0.15", "0.06"},
+      {"1", "0.3", "0.7", "0.06", "0.042"},
+      {"2", "0.7", "0.3", "0.06", "0.042"},
+  };
+  Wave waves[2][3];  // [face: bottom, top][P, S along x, S along y]
+  for (int f = 0; f < 2; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Pulse& q = pulses[k];
+      const auto run =
+          bplbm_test::run_bplbm(std::string("wave_") + (f == 0 ? "bottom_" : "top_") + q.axis,
+                                kExamples + "/in.elastic3d_wave",
+                                {{"restart_file", restart},
+                                 {"face", f == 0 ? "-1" : "1"},
+                                 {"axis", q.axis},
+                                 {"wx", q.wx},
+                                 {"wy", q.wy},
+                                 {"z_first", q.z_first},
+                                 {"slab_frac", q.slab_frac}});
+      ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+      waves[f][k] = analyse_wave(run);
+      ASSERT_TRUE(std::isfinite(waves[f][k].speed)) << "see " << run.dir;
+    }
+  const double vp = 0.5 * (waves[0][0].speed + waves[1][0].speed);
+  const double vs =
+      0.25 * (waves[0][1].speed + waves[0][2].speed + waves[1][1].speed + waves[1][2].speed);
+  const double vp_half = 0.5 * (waves[0][0].speed_half + waves[1][0].speed_half);
+  const double vs_half = 0.25 * (waves[0][1].speed_half + waves[0][2].speed_half +
+                                 waves[1][1].speed_half + waves[1][2].speed_half);
+  const double density = waves[0][0].density;
+  const el::Isotropic wave = el::from_wave_speeds(density, vp, vs);
 
   const double error_e = relative(wave.young, quasi_static.young);
   const double error_nu = relative(wave.poisson, quasi_static.poisson);
@@ -157,7 +197,7 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
           .add("source", "uniaxial compression vs P and S wave speeds, isotropic elasticity")
           .add("E_compression", quasi_static.young)
           .add("nu_compression", quasi_static.poisson)
-          .add("E_compression_core_love_weber", quasi_static.young_core)
+          .add("E_compression_platen", quasi_static.young_platen)
           .add("E_compression_rate_x2", rates[0].young)
           .add("nu_compression_rate_x2", rates[0].poisson)
           .add("axial_strain", quasi_static.axial_strain)
@@ -165,11 +205,17 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
           .add("nu_waves", wave.poisson)
           .add("rel_error_E", error_e)
           .add("rel_error_nu", error_nu)
-          .add("vp", p.speed)
-          .add("vs", s.speed)
-          .add("bulk_density", p.density)
-          .add("arrival_rms_residual_p", p.residual)
-          .add("arrival_rms_residual_s", s.residual)
+          .add("vp", vp)
+          .add("vs", vs)
+          .add("vp_bottom", waves[0][0].speed)
+          .add("vp_top", waves[1][0].speed)
+          .add("vs_x_bottom", waves[0][1].speed)
+          .add("vs_y_bottom", waves[0][2].speed)
+          .add("vs_x_top", waves[1][1].speed)
+          .add("vs_y_top", waves[1][2].speed)
+          .add("vp_half_height", vp_half)
+          .add("vs_half_height", vs_half)
+          .add("bulk_density", density)
           .add("grains", static_cast<int>(packing[1]))
           .add("contact_number", packing[3])));
 }

@@ -1,6 +1,7 @@
 // Analysis of the 3D elastic consistency check (tests/bpm/elastic3d_test.cpp), without LIGGGHTS:
 // the affine strain of a set of grains from their positions, straight-line fits, the arrival
-// time of a wave front and the isotropic elastic constants from the P- and S-wave speeds.
+// time of a dispersive step front and the isotropic elastic constants from the P- and S-wave
+// speeds.
 // Unit-tested on synthetic data in elastic_analysis_unit_test.cpp.
 #ifndef BPLBM_TESTS_BPM_ELASTIC_ANALYSIS_HPP
 #define BPLBM_TESTS_BPM_ELASTIC_ANALYSIS_HPP
@@ -125,6 +126,18 @@ inline double crossing_time(const std::vector<double>& t, const std::vector<doub
     if (u[k - 1] < level && u[k] >= level)
       return t[k - 1] + (t[k] - t[k - 1]) * (level - u[k - 1]) / (u[k] - u[k - 1]);
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The arrival time of a step front of height `step` (> 0) in u(t): the time u first reaches
+// step/3. In a weakly dispersive medium (omega = c0 k - gamma k^3: a lattice, a packing, with the
+// phase speed falling below the long-wave speed c0 at grain-scale wavelengths) a step spreads
+// into an Airy front, u = step * integral_xi^inf Ai(s) ds with xi = (z - c0 t)/(3 gamma t)^(1/3)
+// (Whitham, Linear and Nonlinear Waves, 1974, ch. 11), so the point moving at c0 is where
+// u = step * integral_0^inf Ai = step/3; the half-height point lags it by a distance growing as
+// t^(1/3) and gives too low a speed.
+inline double front_arrival(const std::vector<double>& t, const std::vector<double>& u,
+                            double step) {
+  return crossing_time(t, u, step / 3.0);
 }
 
 struct Isotropic {

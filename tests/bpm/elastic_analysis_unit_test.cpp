@@ -113,6 +113,48 @@ TEST(ElasticAnalysis, SpeedFromHalfAmplitudeCrossings) {
   EXPECT_TRUE(std::isnan(el::crossing_time({0, 1}, {0, 0.1}, 0.5)));
 }
 
+// A mass-spring chain (mass 1, spring 1, spacing 1: long-wave speed c0 = 1, phase speed
+// 2 sin(k/2)/k below it) driven at its first mass by the smooth step of rise time 2: the front
+// spreads as an Airy front. Its one-third point travels at c0; the half-height point lags it
+// more and more and gives a low speed.
+TEST(ElasticAnalysis, FrontArrivalOfADispersiveStepTravelsAtTheLongWaveSpeed) {
+  const int n = 300;
+  const double dt = 0.05, rise = 2.0;
+  const std::vector<int> receivers = {20, 40, 60, 80, 100};
+  std::vector<double> u(n, 0.0), v(n, 0.0), a(n, 0.0), t;
+  std::vector<std::vector<double>> traces(receivers.size());
+  const auto source = [&](double time) {
+    const double tau = std::min(1.0, time / rise);
+    return tau - std::sin(2 * kPi * tau) / (2 * kPi);
+  };
+  const auto accelerations = [&]() {
+    for (int j = 0; j < n; ++j)
+      a[j] = (j > 0 ? u[j - 1] - u[j] : 0.0) + (j + 1 < n ? u[j + 1] - u[j] : 0.0);
+  };
+  accelerations();
+  for (int step = 1; step <= 3000; ++step) {  // the front reaches the free end at t = 300
+    for (int j = 0; j < n; ++j) {
+      v[j] += 0.5 * dt * a[j];
+      u[j] += dt * v[j];
+    }
+    u[0] = source(step * dt);
+    accelerations();
+    for (int j = 0; j < n; ++j) v[j] += 0.5 * dt * a[j];
+    t.push_back(step * dt);
+    for (std::size_t r = 0; r < receivers.size(); ++r) traces[r].push_back(u[receivers[r]]);
+  }
+  std::vector<double> sites, third, half;
+  for (std::size_t r = 0; r < receivers.size(); ++r) {
+    sites.push_back(receivers[r]);
+    third.push_back(el::front_arrival(t, traces[r], 1.0));
+    half.push_back(el::crossing_time(t, traces[r], 0.5));
+  }
+  const double c_third = 1.0 / el::fit_line(sites, third).slope;
+  const double c_half = 1.0 / el::fit_line(sites, half).slope;
+  EXPECT_NEAR(c_third, 1.0, 1e-3);  // measured 0.99964
+  EXPECT_LT(c_half, 0.997);         // measured 0.99496
+}
+
 TEST(ElasticAnalysis, ElasticConstantsFromWaveSpeeds) {
   // E = 1e8 Pa, nu = 0.2, rho = 1600 kg/m^3: Vp^2 = E (1 - nu) / (rho (1 + nu) (1 - 2 nu)),
   // Vs^2 = E / (2 rho (1 + nu))
