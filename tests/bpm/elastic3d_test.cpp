@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -98,6 +99,7 @@ Wave analyse_wave(const bplbm_test::Run& run) {
   for (const auto& r : rows) t.push_back(r[0]);
   std::vector<double> heights, arrivals, half;
   for (int s = 0; s < 6; ++s) {
+    if (info[9 + s] == 0) continue;  // an empty slab
     std::vector<double> u;
     for (const auto& r : rows) u.push_back(r.size() == 8 ? r[2 + s] : NAN);
     heights.push_back(info[3 + s]);
@@ -117,9 +119,13 @@ double relative(double value, double reference) {
 
 }  // namespace
 
+// The cube has n_side^3 = 2744 spheres (14 per side); BPLBM_ELASTIC3D_N_SIDE=20 runs the same
+// check on 8000 (about 3 minutes instead of 20 s).
 TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
   bplbm::Stopwatch clock;
-  const auto sample = bplbm_test::run_bplbm("prepare", kExamples + "/in.elastic3d_prepare");
+  const char* n_side = std::getenv("BPLBM_ELASTIC3D_N_SIDE");
+  const auto sample = bplbm_test::run_bplbm("prepare", kExamples + "/in.elastic3d_prepare",
+                                            {{"n_side", n_side ? n_side : "14"}});
   ASSERT_EQ(sample.status, 0) << bplbm_test::tail(sample.text);
   const auto packing = bplbm_test::numbers_after(sample.text, "elastic3d_sample");
   ASSERT_EQ(packing.size(), 5u) << bplbm_test::tail(sample.text);
@@ -191,7 +197,7 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
   const double error_e = relative(wave.young, quasi_static.young);
   const double error_nu = relative(wave.poisson, quasi_static.poisson);
   EXPECT_TRUE(bplbm::report_error(
-      "bpm3d_elastic_consistency", "E_and_nu", wave.young, quasi_static.young, "max_rel_error",
+      "bpm3d_elastic_consistency", "E_and_nu", wave.young, quasi_static.young, "rel_error",
       std::max(error_e, error_nu), kTolerance, clock.seconds(),
       bplbm::JsonLine()
           .add("source", "uniaxial compression vs P and S wave speeds, isotropic elasticity")
@@ -218,4 +224,53 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
           .add("bulk_density", density)
           .add("grains", static_cast<int>(packing[1]))
           .add("contact_number", packing[3])));
+}
+
+// The wave-speed measurement on a bonded FCC cube (in.elastic3d_fcc, 4631 spheres): a Bravais
+// lattice has no non-affine relaxation, so its static moduli under an affine boundary
+// (in.elastic3d_affine: C11 from uniaxial strain, C44 from simple shear, the core's Love-Weber
+// stress) are exact and the fronts along [001] must travel at sqrt(C11/rho) and sqrt(C44/rho)
+// (rho and the stresses both from the core's spheres, so their region's count cancels).
+TEST(BpmElastic3d, FrontSpeedsOfAnFccCubeMatchItsStaticModuli) {
+  bplbm::Stopwatch clock;
+  const auto cube = bplbm_test::run_bplbm("fcc", kExamples + "/in.elastic3d_fcc");
+  ASSERT_EQ(cube.status, 0) << bplbm_test::tail(cube.text);
+  const std::string restart = cube.dir + "/elastic3d_sample.restart";
+  const bplbm_test::Vars sizes = {
+      {"restart_file", restart}, {"d_small", "1.0e-3"}, {"d_large", "1.0e-3"}};
+  double modulus[2] = {NAN, NAN};  // C11, C44
+  for (int mode = 1; mode <= 2; ++mode) {
+    bplbm_test::Vars vars = sizes;  // the lattice is at rest long before 2500 steps
+    vars.insert(vars.end(),
+                {{"mode", std::to_string(mode)}, {"n_ramp", "1000"}, {"n_hold", "1500"}});
+    const auto run = bplbm_test::run_bplbm("fcc_affine" + std::to_string(mode),
+                                           kExamples + "/in.elastic3d_affine", vars);
+    ASSERT_EQ(run.status, 0) << bplbm_test::tail(run.text);
+    const auto out = bplbm_test::numbers_after(run.text, "elastic3d_affine");
+    ASSERT_EQ(out.size(), 6u) << bplbm_test::tail(run.text);
+    if (mode == 1) modulus[1] = out[5] / out[1];  // sxz / g
+    if (mode == 2) modulus[0] = out[4] / out[1];  // szz / g
+  }
+  // the S slabs (0.06 L to 0.31 L) are one lattice plane each; the sixth is empty, so only five
+  // are used by the fit (an empty slab has no height)
+  const auto p_run = bplbm_test::run_bplbm("fcc_wave_p", kExamples + "/in.elastic3d_wave",
+                                           bplbm_test::Vars(sizes.begin(), sizes.end()));
+  bplbm_test::Vars s_vars = sizes;
+  s_vars.insert(
+      s_vars.end(),
+      {{"axis", "1"}, {"wx", "0.3"}, {"wy", "0.7"}, {"z_first", "0.06"}, {"slab_frac", "0.042"}});
+  const auto s_run = bplbm_test::run_bplbm("fcc_wave_s", kExamples + "/in.elastic3d_wave", s_vars);
+  ASSERT_EQ(p_run.status, 0) << bplbm_test::tail(p_run.text);
+  ASSERT_EQ(s_run.status, 0) << bplbm_test::tail(s_run.text);
+  const Wave p = analyse_wave(p_run), s = analyse_wave(s_run);
+  ASSERT_TRUE(std::isfinite(p.speed) && std::isfinite(s.speed));
+  const double vp_static = std::sqrt(modulus[0] / p.density);
+  const double vs_static = std::sqrt(modulus[1] / s.density);
+  const auto extra = bplbm::JsonLine()
+                         .add("source", "static C11, C44 of the same FCC cube (affine boundary)")
+                         .add("grains", 4631);
+  EXPECT_TRUE(bplbm::report_relative("bpm3d_fcc_front_speed_p", "vp", p.speed, vp_static, 0.01,
+                                     clock.seconds(), extra));
+  EXPECT_TRUE(bplbm::report_relative("bpm3d_fcc_front_speed_s", "vs", s.speed, vs_static, 0.01,
+                                     clock.seconds(), extra));
 }
