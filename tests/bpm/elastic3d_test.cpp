@@ -5,7 +5,7 @@
 //     waves travel): strains from the affine fit to its grain positions (a strain gauge), stress
 //     its Love-Weber mean stress; run at two strain rates to show it is quasi-static. The platen
 //     force over the cross-section gives a lower E: the grain layers the preparation's walls
-//     ordered are looser (volume fraction 0.62 against 0.68 in the core) and softer;
+//     ordered are looser (volume fraction 0.646 against 0.676 in the core) and softer;
 //  2. the speeds Vp, Vs of plane P and S step fronts (in.elastic3d_wave) through the same cube,
 //     with E and nu of isotropic elasticity (elastic_analysis.hpp) and the core's bulk density.
 //     A plane front in a body much wider than its wavelength strains it uniaxially (no lateral
