@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace el = bplbm_test::elastic;
 
@@ -114,13 +116,11 @@ TEST(ElasticAnalysis, SpeedFromHalfAmplitudeCrossings) {
 }
 
 // A mass-spring chain (mass 1, spring 1, spacing 1: long-wave speed c0 = 1, phase speed
-// 2 sin(k/2)/k below it) driven at its first mass by the smooth step of rise time 2: the front
-// spreads as an Airy front. Its one-third point travels at c0; the half-height point lags it
-// more and more and gives a low speed.
-TEST(ElasticAnalysis, FrontArrivalOfADispersiveStepTravelsAtTheLongWaveSpeed) {
+// 2 sin(k/2)/k below it) driven at its first mass by the smooth step of rise time 2: the speeds
+// of the one-third and of the half-height points of the front fitted over the sites `receivers`.
+std::pair<double, double> chain_front_speeds(const std::vector<int>& receivers) {
   const int n = 300;
   const double dt = 0.05, rise = 2.0;
-  const std::vector<int> receivers = {20, 40, 60, 80, 100};
   std::vector<double> u(n, 0.0), v(n, 0.0), a(n, 0.0), t;
   std::vector<std::vector<double>> traces(receivers.size());
   const auto source = [&](double time) {
@@ -149,10 +149,20 @@ TEST(ElasticAnalysis, FrontArrivalOfADispersiveStepTravelsAtTheLongWaveSpeed) {
     third.push_back(el::front_arrival(t, traces[r], 1.0));
     half.push_back(el::crossing_time(t, traces[r], 0.5));
   }
-  const double c_third = 1.0 / el::fit_line(sites, third).slope;
-  const double c_half = 1.0 / el::fit_line(sites, half).slope;
+  return {1.0 / el::fit_line(sites, third).slope, 1.0 / el::fit_line(sites, half).slope};
+}
+
+// The front spreads as an Airy front: far from the source its one-third point travels at c0,
+// while the half-height point lags it more and more and gives a low speed. A few sites from the
+// source (as the receivers of in.elastic3d_wave are, a few grains from theirs) the front is not
+// yet the Airy front and the one-third point is slow too.
+TEST(ElasticAnalysis, FrontArrivalOfADispersiveStepTravelsAtTheLongWaveSpeed) {
+  const auto [c_third, c_half] = chain_front_speeds({20, 40, 60, 80, 100});
   EXPECT_NEAR(c_third, 1.0, 1e-3);  // measured 0.99964
   EXPECT_LT(c_half, 0.997);         // measured 0.99496
+  const auto near = chain_front_speeds({2, 3, 4, 5, 6, 7});
+  EXPECT_LT(near.first, 0.995);  // measured 0.9916
+  EXPECT_GT(near.first, 0.985);
 }
 
 TEST(ElasticAnalysis, ElasticConstantsFromWaveSpeeds) {
