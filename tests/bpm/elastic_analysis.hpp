@@ -1,7 +1,7 @@
 // Analysis of the 3D elastic consistency check (tests/bpm/elastic3d_test.cpp), without LIGGGHTS:
-// the affine strain of a set of grains from their positions, straight-line fits, the arrival
-// time of a dispersive step front and the isotropic elastic constants from the P- and S-wave
-// speeds.
+// the affine strain of a set of grains from their positions, straight-line fits, the period of
+// a standing wave from its zero crossings, the long-wave speed from two standing waves and the
+// isotropic elastic constants from the P- and S-wave speeds.
 // Unit-tested on synthetic data in elastic_analysis_unit_test.cpp.
 #ifndef BPLBM_TESTS_BPM_ELASTIC_ANALYSIS_HPP
 #define BPLBM_TESTS_BPM_ELASTIC_ANALYSIS_HPP
@@ -118,26 +118,33 @@ inline LineFit fit_line(const std::vector<double>& x, const std::vector<double>&
   return fit;
 }
 
-// The first time at which the signal u(t) reaches `level` (> 0) from below, by linear
-// interpolation between samples; NaN if it never does.
-inline double crossing_time(const std::vector<double>& t, const std::vector<double>& u,
-                            double level) {
-  for (std::size_t k = 1; k < t.size() && k < u.size(); ++k)
-    if (u[k - 1] < level && u[k] >= level)
-      return t[k - 1] + (t[k] - t[k - 1]) * (level - u[k - 1]) / (u[k] - u[k - 1]);
-  return std::numeric_limits<double>::quiet_NaN();
+// The times at which the signal q(t) changes sign (by linear interpolation between samples), the
+// first sample's own sign change from zero excluded.
+inline std::vector<double> zero_crossings(const std::vector<double>& t,
+                                          const std::vector<double>& q) {
+  std::vector<double> out;
+  for (std::size_t k = 2; k < t.size() && k < q.size(); ++k)
+    if ((q[k - 1] > 0) != (q[k] > 0) && q[k] != q[k - 1])
+      out.push_back(t[k - 1] + (t[k] - t[k - 1]) * (-q[k - 1]) / (q[k] - q[k - 1]));
+  return out;
 }
 
-// The arrival time of a step front of height `step` (> 0) in u(t): the time u first reaches
-// step/3. In a weakly dispersive medium (omega = c0 k - gamma k^3: a lattice, a packing, with the
-// phase speed falling below the long-wave speed c0 at grain-scale wavelengths) a step spreads
-// into an Airy front, u = step * integral_xi^inf Ai(s) ds with xi = (z - c0 t)/(3 gamma t)^(1/3)
-// (Whitham, Linear and Nonlinear Waves, 1974, ch. 11), so the point moving at c0 is where
-// u = step * integral_0^inf Ai = step/3; the half-height point lags it by a distance growing as
-// t^(1/3) and gives too low a speed.
-inline double front_arrival(const std::vector<double>& t, const std::vector<double>& u,
-                            double step) {
-  return crossing_time(t, u, step / 3.0);
+// The period of an oscillation q(t) = a sin(omega t) + (small): twice the slope of the straight
+// line fitted to its zero crossings against their count; NaN with fewer than three crossings.
+inline double oscillation_period(const std::vector<double>& t, const std::vector<double>& q) {
+  const std::vector<double> crossings = zero_crossings(t, q);
+  if (crossings.size() < 3) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> count;
+  for (std::size_t j = 0; j < crossings.size(); ++j) count.push_back(j + 1.0);
+  return 2 * fit_line(count, crossings).slope;
+}
+
+// The long-wave (k -> 0) speed from the phase speeds c1, c2 of the standing waves of wavenumbers
+// k and 2k of a periodic box: a discrete medium disperses as c(k) = c0 (1 - beta k^2 + O(k^4))
+// (a lattice: Brillouin, Wave Propagation in Periodic Structures, 1946, ch. 1), so
+// c0 = (4 c1 - c2) / 3 + O(k^4) (Richardson extrapolation).
+inline double long_wave_speed(double c1, double c2) {
+  return (4 * c1 - c2) / 3;
 }
 
 struct Isotropic {

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <random>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace el = bplbm_test::elastic;
@@ -93,76 +92,65 @@ TEST(ElasticAnalysis, LineFit) {
   EXPECT_TRUE(std::isnan(el::fit_line({1}, {1}).slope));
 }
 
-// A smooth step u0 s((t - z/c)/T), s(tau) = tau - sin(2 pi tau)/(2 pi) on [0, 1] (the source of
-// in.elastic3d_wave), sampled at dt, passes heights z at the speed c: the half-amplitude times
-// against z give 1/c.
-TEST(ElasticAnalysis, SpeedFromHalfAmplitudeCrossings) {
-  const double c = 250.0, rise = 1.0e-5, dt = 5.0e-7, u0 = 2.0e-7;
-  std::vector<double> heights, arrivals;
-  for (double z = 1.0e-3; z < 6.0e-3; z += 0.8e-3) {
-    std::vector<double> t, u;
-    for (int n = 0; n < 400; ++n) {
-      t.push_back(n * dt);
-      const double tau = std::min(1.0, std::max(0.0, (n * dt - z / c) / rise));
-      u.push_back(u0 * (tau - std::sin(2 * kPi * tau) / (2 * kPi)));
-    }
-    heights.push_back(z);
-    arrivals.push_back(el::crossing_time(t, u, 0.5 * u0));
+// A standing wave's displacement a sin(omega t) with a smaller, faster oscillation on it (the
+// grain-scale motions of a packing), sampled at 100 points per period.
+TEST(ElasticAnalysis, PeriodFromZeroCrossings) {
+  const double period = 8.0e-5, dt = period / 100, omega = 2 * kPi / period;
+  std::vector<double> t, q;
+  for (int n = 0; n <= 350; ++n) {
+    t.push_back(n * dt);
+    q.push_back(1.0e-8 * std::sin(omega * n * dt) + 3.0e-10 * std::sin(5.7 * omega * n * dt + 0.3));
   }
-  const el::LineFit fit = el::fit_line(heights, arrivals);
-  EXPECT_NEAR(1.0 / fit.slope, c, 0.01 * c);
-  EXPECT_NEAR(fit.intercept, 0.5 * rise, 0.05 * dt);
-  EXPECT_TRUE(std::isnan(el::crossing_time({0, 1}, {0, 0.1}, 0.5)));
+  EXPECT_EQ(el::zero_crossings(t, q).size(), 7u);  // t = 0 is no crossing
+  EXPECT_NEAR(el::oscillation_period(t, q), period, 1e-3 * period);
+  t.resize(120);  // one crossing
+  q.resize(120);
+  EXPECT_TRUE(std::isnan(el::oscillation_period(t, q)));
 }
 
-// A mass-spring chain (mass 1, spring 1, spacing 1: long-wave speed c0 = 1, phase speed
-// 2 sin(k/2)/k below it) driven at its first mass by the smooth step of rise time 2: the speeds
-// of the one-third and of the half-height points of the front fitted over the sites `receivers`.
-std::pair<double, double> chain_front_speeds(const std::vector<int>& receivers) {
-  const int n = 300;
-  const double dt = 0.05, rise = 2.0;
-  std::vector<double> u(n, 0.0), v(n, 0.0), a(n, 0.0), t;
-  std::vector<std::vector<double>> traces(receivers.size());
-  const auto source = [&](double time) {
-    const double tau = std::min(1.0, time / rise);
-    return tau - std::sin(2 * kPi * tau) / (2 * kPi);
-  };
+// The phase speed of the standing wave u_j = sin(2 pi n j / N) of a periodic mass-spring ring (N
+// masses 1, springs 1, spacing 1: long-wave speed c0 = 1), started with that velocity and timed
+// as in.elastic3d_modes and the test time a wave of the packing: N / (n T).
+double ring_wave_speed(int sites, int n) {
+  const double dt = 0.02, k = 2 * kPi * n / sites;
+  std::vector<double> u(sites, 0.0), v(sites), a(sites), t, q;
+  double norm = 0;
+  for (int j = 0; j < sites; ++j) {
+    v[j] = std::sin(k * j);
+    norm += v[j] * v[j];
+  }
   const auto accelerations = [&]() {
-    for (int j = 0; j < n; ++j)
-      a[j] = (j > 0 ? u[j - 1] - u[j] : 0.0) + (j + 1 < n ? u[j + 1] - u[j] : 0.0);
+    for (int j = 0; j < sites; ++j)
+      a[j] = u[(j + sites - 1) % sites] + u[(j + 1) % sites] - 2 * u[j];
   };
   accelerations();
-  for (int step = 1; step <= 3000; ++step) {  // the front reaches the free end at t = 300
-    for (int j = 0; j < n; ++j) {
+  for (int step = 0; step * dt < 2.5 * sites / n; ++step) {
+    double projection = 0;
+    for (int j = 0; j < sites; ++j) projection += u[j] * std::sin(k * j) / norm;
+    t.push_back(step * dt);
+    q.push_back(projection);
+    for (int j = 0; j < sites; ++j) {
       v[j] += 0.5 * dt * a[j];
       u[j] += dt * v[j];
     }
-    u[0] = source(step * dt);
     accelerations();
-    for (int j = 0; j < n; ++j) v[j] += 0.5 * dt * a[j];
-    t.push_back(step * dt);
-    for (std::size_t r = 0; r < receivers.size(); ++r) traces[r].push_back(u[receivers[r]]);
+    for (int j = 0; j < sites; ++j) v[j] += 0.5 * dt * a[j];
   }
-  std::vector<double> sites, third, half;
-  for (std::size_t r = 0; r < receivers.size(); ++r) {
-    sites.push_back(receivers[r]);
-    third.push_back(el::front_arrival(t, traces[r], 1.0));
-    half.push_back(el::crossing_time(t, traces[r], 0.5));
-  }
-  return {1.0 / el::fit_line(sites, third).slope, 1.0 / el::fit_line(sites, half).slope};
+  return sites / (n * el::oscillation_period(t, q));
 }
 
-// The front spreads as an Airy front: far from the source its one-third point travels at c0,
-// while the half-height point lags it more and more and gives a low speed. A few sites from the
-// source (as the receivers of in.elastic3d_wave are, a few grains from theirs) the front is not
-// yet the Airy front and the one-third point is slow too.
-TEST(ElasticAnalysis, FrontArrivalOfADispersiveStepTravelsAtTheLongWaveSpeed) {
-  const auto [c_third, c_half] = chain_front_speeds({20, 40, 60, 80, 100});
-  EXPECT_NEAR(c_third, 1.0, 1e-3);  // measured 0.99964
-  EXPECT_LT(c_half, 0.997);         // measured 0.99496
-  const auto near = chain_front_speeds({2, 3, 4, 5, 6, 7});
-  EXPECT_LT(near.first, 0.995);  // measured 0.9916
-  EXPECT_GT(near.first, 0.985);
+// The ring's dispersion omega = 2 sin(k/2) is the lattice's: the n = 1 and 2 waves of 24 sites
+// are 0.29% and 1.1% slower than c0, the extrapolation of both recovers c0.
+TEST(ElasticAnalysis, LongWaveSpeedFromTwoStandingWavesOfAChain) {
+  const int sites = 24;
+  for (int n = 1; n <= 2; ++n) {
+    const double k = 2 * kPi * n / sites;
+    EXPECT_NEAR(ring_wave_speed(sites, n), std::sin(k / 2) / (k / 2), 2e-5) << n;
+  }
+  const double c1 = ring_wave_speed(sites, 1), c2 = ring_wave_speed(sites, 2);
+  EXPECT_LT(c1, 0.998);
+  EXPECT_NEAR(el::long_wave_speed(c1, c2), 1.0, 5e-5);
+  EXPECT_DOUBLE_EQ(el::long_wave_speed(0.9, 0.6), 1.0);  // c = 1 - 0.1 (k/k1)^2
 }
 
 TEST(ElasticAnalysis, ElasticConstantsFromWaveSpeeds) {
