@@ -1,11 +1,11 @@
-// bpm3d_elastic_consistency: Young's modulus and Poisson ratio of a bonded random sphere cube
-// (examples/bpm/in.elastic3d_prepare) from two independent measurements of the same sample:
-//  1. unconfined uniaxial compression (in.elastic3d_compress): E = axial stress / axial strain,
-//     nu = -lateral strain / axial strain in the core (the central half of the cube, where the
-//     waves travel): strains from the affine fit to its grain positions (a strain gauge), stress
-//     its Love-Weber mean stress; run at two strain rates to show it is quasi-static. The platen
-//     force over the cross-section gives a lower E: the grain layers the preparation's walls
-//     ordered are looser (volume fraction 0.646 against 0.676 in the core) and softer;
+// bpm3d_elastic_consistency: Young's modulus and Poisson ratio of a bonded random sphere packing
+// (examples/bpm/in.elastic3d_prepare) from two independent measurements of one material:
+//  1. unconfined uniaxial compression (in.elastic3d_compress) of a cube cut from the periodic
+//     packing: E = axial stress / axial strain, nu = -lateral strain / axial strain in the core
+//     (the central half of the cube): strains from the affine fit to its grain positions (a
+//     strain gauge), stress its Love-Weber mean stress; run at two strain rates to show it is
+//     quasi-static. The platen force over the cross-section gives a lower E: the grains at the
+//     cut faces lost their bonds across the cut, an end effect the core measurement avoids;
 //  2. the speeds Vp, Vs of plane P and S standing waves (in.elastic3d_modes) in the periodic
 //     column the cube was cut from (in.elastic3d_prepare: one packing, no free faces, no source),
 //     with E and nu of isotropic elasticity (elastic_analysis.hpp) and the column's density. A
@@ -39,6 +39,7 @@ constexpr double kStrainRate = 0.4;       // [1/s]; the check runs at half this 
 struct Compression {
   double young = NAN, poisson = NAN;  // from the core's Love-Weber stress and strains
   double young_platen = NAN;          // from the platen force over the cross-section instead
+  double core_fraction = NAN;         // volume fraction of the core's spheres in it
   double axial_strain = NAN;
   int states = 0;
 };
@@ -50,8 +51,9 @@ struct Compression {
 Compression analyse_compression(const bplbm_test::Run& run) {
   Compression c;
   const auto info = bplbm_test::numbers_after(run.text, "elastic3d_compress");
-  if (info.size() != 4) return c;
+  if (info.size() != 5) return c;
   const double side = info[0], core_volume = std::pow(2 * info[1], 3);
+  c.core_fraction = info[4] / core_volume;
   std::map<int, std::vector<double>> rows;  // step -> time, F_top, F_bottom, sum sigma_zz V
   for (const auto& r : bplbm_test::read_table(run.dir + "/compress.txt"))
     if (r.size() == 5) rows[static_cast<int>(r[0])] = {r[1], r[2], r[3], r[4]};
@@ -169,6 +171,10 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
   const double vp = modes.vp, vs = modes.vs, density = modes.n1.density;
   const el::Isotropic wave = el::from_wave_speeds(density, vp, vs);
 
+  // The core's spheres (a few hundred) may fill more or less of it than the column's fill the
+  // column, by the chance of their sizes; if their cells fill the same fraction as the column's,
+  // the Love-Weber sum over them spans a volume in that proportion: E normalised so, reported.
+  const double fraction = packing[5] / (packing[0] * packing[0] * packing[1]);
   const double error_e = relative(wave.young, quasi_static.young);
   const double error_nu = relative(wave.poisson, quasi_static.poisson);
   EXPECT_TRUE(bplbm::report_error(
@@ -179,6 +185,9 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
           .add("E_compression", quasi_static.young)
           .add("nu_compression", quasi_static.poisson)
           .add("E_compression_platen", quasi_static.young_platen)
+          .add("E_compression_solid_normalised",
+               quasi_static.young * fraction / quasi_static.core_fraction)
+          .add("core_volume_fraction", quasi_static.core_fraction)
           .add("E_compression_rate_x2", rates[0].young)
           .add("nu_compression_rate_x2", rates[0].poisson)
           .add("axial_strain", quasi_static.axial_strain)
@@ -195,7 +204,7 @@ TEST(BpmElastic3d, CompressionAgreesWithWaveSpeeds) {
           .add("density", density)
           .add("grains_column", static_cast<int>(packing[2]))
           .add("contact_number", packing[4])
-          .add("volume_fraction", packing[5] / (packing[0] * packing[0] * packing[1]))));
+          .add("volume_fraction", fraction)));
 }
 
 // The wave-speed measurement on a bonded FCC lattice (in.elastic3d_fcc): a Bravais lattice has no
