@@ -33,8 +33,7 @@ namespace {
 
 const std::string kExamples = BPM_EXAMPLES;
 constexpr double kTolerance = 0.10;
-constexpr double kGrainDensity = 2500.0;  // rho_s of in.elastic3d_prepare
-constexpr double kStrainRate = 0.4;       // [1/s]; the check runs at half this rate too
+constexpr double kStrainRate = 0.4;  // [1/s]; the check runs at half this rate too
 
 struct Compression {
   double young = NAN, poisson = NAN;  // from the core's Love-Weber stress and strains
@@ -104,8 +103,9 @@ Modes analyse_modes(const bplbm_test::Run& run) {
   return m;
 }
 
-// The waves of wavelengths H (n = 1) and H / 2 (n = 2) of a periodic sample, sin and cos shapes
-// (the two weigh the box's planes alike together), averaged per n.
+// The waves of wavelengths H (n = 1) and H / 2 (n = 2) of a periodic sample, with the sin shape
+// (phases 1) or the sin and the cos shapes (phases 2: together they weigh the box's planes
+// alike), averaged per n.
 struct ModeSpeeds {
   Modes n1, n2;
   double vs = NAN, vp = NAN;  // long-wave limit (el::long_wave_speed)
