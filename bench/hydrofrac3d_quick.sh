@@ -26,22 +26,15 @@ t_inject=$([ $quick -eq 1 ] && echo 0.0034 || echo 0.0045)
 (cd "$work" && OMP_NUM_THREADS=1 "$bplbm" -in "$root/examples/hydraulic_fracture_3d/in.hydrofrac3d" \
    -var sample "$work/sample3d.restart" -var dx 2.5e-4 -var t_inject "$t_inject" -var out_every 100000 -log none \
    > screen.txt 2>&1) || { tail -n 20 "$work/screen.txt" >&2; exit 1; }
-awk -v t_inject="$t_inject" '
-  /^Loop time of/ { loop = $4 }
-  /time split \(mean over/ { in_split = 1; n = 0; next }
-  in_split && /^  part / { next }
-  in_split && /^  [a-zA-Z]/ {
-    line = substr($0, 3); name = substr(line, 1, 26); sub(/ +$/, "", name)
-    split(substr(line, 27), v, " "); seconds[name] = v[1]; order[++n] = name
-    if (name == "run (wall)") in_split = 0
-    next }
-  /^  mapping: / { grains_mapped = $2; kept_percent = $11; sub(/%/, "", kept_percent) }
+awk -v t_inject="$t_inject" -f "$root/bench/time_split.awk" -f /dev/stdin \
+  "$work/screen.txt" <<'AWK' | tee -a "${BPLBM_JSONL:-/dev/null}"
   /^hydrofrac3d_cracks / { broken = $3 }
   END {
     fix = seconds["fix lb/imb total"]
     share = (fix > 0) ? (seconds["mapping grains"] + seconds["exchange with DEM"]) / fix : 0
     printf "{\"case\":\"hydrofrac3d_quick\",\"quantity\":\"mapping_exchange_share_of_fix\",\"value\":%.4f,\"loop_s\":%s", share, loop
-    for (k = 1; k <= n; ++k) { key = order[k]; gsub(/[^a-zA-Z0-9]+/, "_", key); printf ",\"%s_s\":%s", key, seconds[order[k]] }
+    printf "%s", split_fields()
     printf ",\"grains_mapped_per_lb_step\":%s,\"lb_steps_keeping_every_pack_percent\":%s,\"broken_bonds\":%s,\"t_inject\":%s", grains_mapped, kept_percent, broken, t_inject
     printf ",\"command\":\"bench/hydrofrac3d_quick.sh --bplbm build/bplbm\",\"source\":\"536-grain stand-in sample, box 50^3 cells, q 5e-7, 1 rank, 1 thread, reported\"}\n"
-  }' "$work/screen.txt" | tee -a "${BPLBM_JSONL:-/dev/null}"
+  }
+AWK

@@ -36,21 +36,14 @@ run() {  # run NAME RANKS
 loop_time() { awk '/^Loop time of/ {t = $4} END {print t}' "$work/$1/screen.txt"; }
 run one 1
 run two 2
-awk -v loop1="$(loop_time one)" -v loop2="$(loop_time two)" '
-  /time split \(mean over/ { in_split = 1; n = 0; next }
-  in_split && /^  part / { next }
-  in_split && /^  [a-zA-Z]/ {
-    line = substr($0, 3); name = substr(line, 1, 26); sub(/ +$/, "", name)
-    split(substr(line, 27), v, " "); seconds[name] = v[1]; order[++n] = name
-    if (name == "run (wall)") in_split = 0
-    next }
-  /^  mapping: / { grains_mapped = $2; kept_percent = $11; sub(/%/, "", kept_percent) }
+awk -v loop1="$(loop_time one)" -v loop2="$(loop_time two)" -f "$root/bench/time_split.awk" -f /dev/stdin \
+  "$work/one/screen.txt" <<'AWK' | tee -a "${BPLBM_JSONL:-/dev/null}"
   END {
     fix = seconds["fix lb/imb total"]
     coupling = seconds["mapping grains"] + seconds["exchange with DEM"]
     share = (fix > 0) ? coupling / fix : 0
     printf "{\"case\":\"hydrofrac_quick\",\"quantity\":\"mapping_exchange_share_of_fix\",\"value\":%.4f,\"target\":0.15,\"pass\":%s,\"loop_s\":%s", share, (share <= 0.15 ? "true" : "false"), loop1
-    for (k = 1; k <= n; ++k) { key = order[k]; gsub(/[^a-zA-Z0-9]+/, "_", key); printf ",\"%s_s\":%s", key, seconds[order[k]] }
+    printf "%s", split_fields()
     # The coupled step against the same steps with the coverage held fixed (the loop less
     # mapping and exchange): the fluid sweeps, the sources and the DEM steps they span.
     fixed = loop1 - coupling
@@ -60,4 +53,5 @@ awk -v loop1="$(loop_time one)" -v loop2="$(loop_time two)" '
     printf ",\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"600-grain sample, q 1e-3, 1 rank, 1 thread; the split of the last run of in.hydrofrac (injection)\"}\n"
     speedup = (loop2 > 0) ? loop1 / loop2 : 0
     printf "{\"case\":\"hydrofrac_2ranks\",\"quantity\":\"speedup_2_over_1_rank\",\"value\":%.3f,\"target\":1.6,\"pass\":%s,\"loop_1rank_s\":%s,\"loop_2ranks_s\":%s,\"command\":\"bench/hydrofrac_quick.sh --bplbm build/bplbm\",\"source\":\"the quick case on 1 and 2 ranks, one thread each (the default example is larger)\"}\n", speedup, (speedup >= 1.6 ? "true" : "false"), loop1, loop2
-  }' "$work/one/screen.txt" | tee -a "${BPLBM_JSONL:-/dev/null}"
+  }
+AWK
