@@ -1,7 +1,9 @@
 // Cost of the immersed moving boundary: time per step of the coupled kernel with 0%, 10% and 40%
 // of the cells covered by discs (the square grid of r = 8 discs whose covered cells come closest
 // to that fraction), relative to the plain kernel of the same run, and the mapping
-// time per coupling step against the number of particles; for the covered cases also the IMB
+// time per coupling step against the number of particles (imb_mapping_N: D2Q9 512^2, r = 4
+// discs; imb_mapping_3d_spheres: D3Q19 64^3, 64 spheres of r = 4 on a cubic grid, each moved by
+// 0.3 cells per mapping, also in microseconds per sphere); for the covered cases also the IMB
 // sweep's part in ns per covered cell (the step less the plain kernel's time for the cells the
 // bulk still updates). The machine is shared and its bandwidth drifts: the coupled and the plain
 // solver run in pairs of rounds in ABBA order (plain, coupled, coupled, plain), each pair gives
@@ -122,6 +124,59 @@ Comparison compare(S& plain, S& coupled, int pairs, int steps) {
   return c;
 }
 
+// Mapping time per coupling step of `particles` (each moved by 0.3 cells in x before each
+// mapping) in ABBA rounds against the plain solver's step: `pairs` pairs of steps/10 mappings.
+struct Mapping {
+  std::vector<double> ratios;  // mapping over plain step, sorted
+  double mapping = 0, plain_step = 0;
+  int repeats = 0;
+  template <class Imb>
+  bplbm::JsonLine json(const std::string& key, const Imb& imb, long particles, int pairs) const {
+    bplbm::JsonLine line;
+    line.add("case", key)
+        .add("particles", particles)
+        .add("covered_cells", static_cast<long>(imb.covered_cells()))
+        .add("mapping_s_per_coupling_step", mapping)
+        .add("mapping_relative_to_plain_step", ratios[ratios.size() / 2])
+        .add("ratio_min", ratios.front())
+        .add("ratio_max", ratios.back())
+        .add("plain_s_per_step", plain_step)
+        .add("pairs", pairs)
+        .add("mappings_per_round", repeats)
+        .add("clock", use_cpu_time ? "process CPU time" : "wall-clock")
+        .add("threads", threads());
+    return line;
+  }
+};
+
+template <class S, class Imb>
+Mapping time_mapping(S& plain, Imb& imb, std::vector<lbm::imb::Particle>& particles, int pairs,
+                     int steps) {
+  Mapping m;
+  m.repeats = std::max(1, steps / 10);
+  const int plain_steps = std::max(1, steps / 10);
+  const auto mapping_time = [&] {
+    const double t0 = now();
+    for (int r = 0; r < m.repeats; ++r) {
+      for (auto& p : particles) p.centre[0] += 0.3;  // moved: the covered cells change
+      imb.set_particles(particles);
+    }
+    return (now() - t0) / m.repeats;
+  };
+  mapping_time();  // warm-up
+  plain.run(plain_steps);
+  for (int k = 0; k < pairs; ++k) {
+    const double a0 = time_per_step(plain, plain_steps);
+    const double b = mapping_time() + mapping_time();
+    const double a1 = time_per_step(plain, plain_steps);
+    m.ratios.push_back(b / (a0 + a1));
+    m.mapping += 0.5 * b / pairs;
+    m.plain_step += 0.5 * (a0 + a1) / pairs;
+  }
+  std::sort(m.ratios.begin(), m.ratios.end());
+  return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -183,44 +238,37 @@ int main(int argc, char** argv) {
     lbm::imb::ImmersedBoundary<lbm::D2Q9> imb(fluid, lbm::imb::Weighting::noble_torczynski);
     const double radius = 4.0;  // per_row from the discs' area fraction
     auto discs = disc_grid(static_cast<int>(n / (radius * std::sqrt(pi / cover))), radius);
-    const auto mapping_time = [&](int repeats) {
-      const double t0 = now();
-      for (int r = 0; r < repeats; ++r) {
-        for (auto& p : discs) p.centre[0] += 0.3;  // moved: the covered cells change
-        imb.set_particles(discs);
-      }
-      return (now() - t0) / repeats;
-    };
-    const int repeats = std::max(1, steps / 10), plain_steps = std::max(1, steps / 10);
-    mapping_time(repeats);  // warm-up
-    plain.run(plain_steps);
-    std::vector<double> ratios;
-    double mapping = 0, plain_mean = 0;
-    for (int k = 0; k < pairs; ++k) {
-      const double a0 = time_per_step(plain, plain_steps);
-      const double b = mapping_time(repeats) + mapping_time(repeats);
-      const double a1 = time_per_step(plain, plain_steps);
-      ratios.push_back(b / (a0 + a1));
-      mapping += 0.5 * b / pairs;
-      plain_mean += 0.5 * (a0 + a1) / pairs;
-    }
-    std::sort(ratios.begin(), ratios.end());
+    const Mapping m = time_mapping(plain, imb, discs, pairs, steps);
     const long particles = static_cast<long>(discs.size());
     const std::string target = particles == 2025 ? "<= 1.0" : (particles == 784 ? "<= 0.4" : "-");
-    bplbm::JsonLine()
-        .add("case", "imb_mapping_" + std::to_string(discs.size()))
-        .add("particles", particles)
-        .add("covered_cells", static_cast<long>(imb.covered_cells()))
-        .add("mapping_s_per_coupling_step", mapping)
-        .add("mapping_relative_to_plain_step", ratios[ratios.size() / 2])
-        .add("ratio_min", ratios.front())
-        .add("ratio_max", ratios.back())
-        .add("plain_s_per_step", plain_mean)
-        .add("pairs", pairs)
-        .add("mappings_per_round", repeats)
-        .add("clock", use_cpu_time ? "process CPU time" : "wall-clock")
-        .add("threads", threads())
+    m.json("imb_mapping_" + std::to_string(discs.size()), imb, particles, pairs)
         .add("target", target)
+        .emit();
+  }
+  // The same for spheres of radius 4 on a cubic grid of spacing 16 in a periodic D3Q19 lattice
+  // of 64^3 cells (the rim cells' covered volume is the closed form of sphere_cell_fraction).
+  {
+    constexpr int n3 = 64, per_row = 4;
+    lbm::Solver<lbm::D3Q19> plain3({n3, n3, n3}, cfg), fluid({n3, n3, n3}, cfg);
+    lbm::imb::ImmersedBoundary<lbm::D3Q19> imb(fluid, lbm::imb::Weighting::noble_torczynski);
+    std::vector<lbm::imb::Particle> spheres;
+    const double spacing = double(n3) / per_row;
+    for (int k = 0; k < per_row; ++k)
+      for (int j = 0; j < per_row; ++j)
+        for (int i = 0; i < per_row; ++i) {
+          lbm::imb::Particle p;
+          p.id = static_cast<long>(spheres.size());
+          p.centre = {(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing};
+          p.radius = 4.0;
+          p.velocity = {0.01, 0, 0};
+          spheres.push_back(p);
+        }
+    const Mapping m = time_mapping(plain3, imb, spheres, pairs, steps);
+    m.json("imb_mapping_3d_spheres", imb, static_cast<long>(spheres.size()), pairs)
+        .add("lattice", "D3Q19 64^3 double")
+        .add("radius", 4.0)
+        .add("mapping_us_per_sphere", 1e6 * m.mapping / double(spheres.size()))
+        .add("target", "-")
         .emit();
   }
   return 0;

@@ -4,9 +4,9 @@
 // is walked row by row; the cells of a row it covers whole form one run of fraction 1, found from
 // the chord lengths without a per-cell test, and only the few rim cells at the run's ends get an
 // exact area (2D: from the quadrant areas of their corners, each grid line's chord and angle
-// computed once per particle) or the sphere quadrature (3D). The particles are mapped in parallel
-// (threads over contiguous chunks of particles, each into its own buffers, concatenated in
-// particle order), so the map is the same for any thread count.
+// computed once per particle) or the closed-form sphere volume (3D). The particles are mapped in
+// parallel (threads over contiguous chunks of particles, each into its own buffers, concatenated
+// in particle order), so the map is the same for any thread count.
 //
 // The map is a list of runs sorted by row, first cell and particle (runs()); the per-cell view
 // (cells(), shares()) is built from it on first use after a mapping.

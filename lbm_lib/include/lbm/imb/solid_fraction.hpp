@@ -1,6 +1,6 @@
-// Solid fraction of a lattice cell covered by a disc (2D, exact) or a sphere (3D, quadrature of
-// the exact 2D slice areas). Lengths are in lattice units; a cell is the unit square/cube
-// [lo, lo + 1] per axis, and coordinates are relative to the particle centre.
+// Solid fraction of a lattice cell covered by a disc (2D) or a sphere (3D), both in closed form.
+// Lengths are in lattice units; a cell is the unit square/cube [lo, lo + 1] per axis, and
+// coordinates are relative to the particle centre.
 #ifndef LBM_IMB_SOLID_FRACTION_HPP
 #define LBM_IMB_SOLID_FRACTION_HPP
 
@@ -137,50 +137,98 @@ inline double disc_cell_fraction(const std::array<double, 2>& lo, double r) {
 
 namespace detail {
 
-// Gauss-Legendre rule of N points on [0, 1] after the substitution z = t - sin(2 pi t) / (2 pi)
-// (dz/dt = 1 - cos(2 pi t) ~ t^2 at both ends): nodes z_g and weights of a piece [0, 1]. The
-// slice area A(z) of a sphere cell is smooth inside each piece between its break points but
-// has (z - z*)^(3/2) terms at them, which the substitution flattens.
-template <int N>
-struct EndClusteredRule {
-  std::array<double, N> node{}, weight{};
-  EndClusteredRule() {
-    for (int g = 0; g < N; ++g) {  // Legendre roots by Newton from the Chebyshev guess
-      double x = std::cos(pi * (g + 0.75) / (N + 0.5)), dp = 1.0;
-      for (int it = 0; it < 100; ++it) {
-        double p1 = 1.0, p0 = 0.0;
-        for (int k = 0; k < N; ++k) {
-          const double p2 = p0;
-          p0 = p1;
-          p1 = ((2 * k + 1) * x * p0 - k * p2) / (k + 1);
-        }
-        dp = N * (x * p1 - p0) / (x * x - 1.0);
-        const double step = p1 / dp;
-        x -= step;
-        if (std::fabs(step) < 1e-16) break;
-      }
-      const double t = 0.5 * (1.0 + x), w = 1.0 / ((1.0 - x * x) * dp * dp);  // w on [0, 1]
-      node[g] = t - std::sin(2 * pi * t) / (2 * pi);
-      weight[g] = w * (1.0 - std::cos(2 * pi * t));
-    }
-  }
-};
+// The angle functions of the sphere volume: detail::polar_angle in double (the mapping's),
+// libm's atan2 in long double (the tests' high-precision instance of the same formula).
+inline double sphere_angle(double y, double x) {
+  return polar_angle(y, x);
+}
+inline long double sphere_angle(long double y, long double x) {
+  return std::atan2(y, x);
+}
 
-// Points per piece: the largest error over 4000 random surface cells (r = 0.5..11.5) against
-// adaptive Gauss to 1e-14 was 2e-11 (16 points: 2e-10).
-constexpr int sphere_rule_points = 20;
+// Volume G(a, b, c) of the ball |x| < r in the octant {x > a, y > b, z > c}, a, b, c >= 0, in
+// closed form. G = int_c^z* Q(s(z)) dz, z* = sqrt(r^2 - a^2 - b^2), of the quadrant area of the
+// slice disc of radius s = sqrt(r^2 - z^2) (disc_quadrant_area: corner inside the slice disc for
+// z < z*, nothing beyond), Q = ab - a h_a/2 - b h_b/2 + s^2 (pi/2 - asin(a/s) - asin(b/s))/2,
+// h_a = sqrt(s^2 - a^2). Integrating term by term (int h_a dz = [z h_a + rho_a^2 asin(z/rho_a)]/2
+// with rho_a^2 = r^2 - a^2; int s^2 asin(a/s) dz by parts, its remainder from
+// int dz/((r^2 - z^2) h_a) = atan(a z/(r h_a))/(a r)) gives the antiderivative
+//   P(z) = ab z - (z/3)(a h_a + b h_b) - k_a phi_a - k_b phi_b + V(z) dtheta/2
+//          + (r^3/3)(atan(a z/(r h_a)) + atan(b z/(r h_b))),
+// k_a = a (3 r^2 - a^2)/6, phi_a = asin(z/rho_a), V(z) = r^2 z - z^3/3 and the slice's arc angle
+// dtheta = pi/2 - asin(a/s) - asin(b/s); G = P(z*) - P(c). At z* (h_a = b, h_b = a) the arc angle
+// is 0 and the two atan sum to pi/2 - atan(ab/(r z*)). Every asin/atan is an atan2 of the
+// triangle's sides, exact at the limits a = 0, b = 0, c = 0 and z = z*. Round-off grows as
+// r^3 eps (the terms are of order r^3; sphere_fraction_tolerance).
+template <class T>
+T sphere_octant_volume(T a, T b, T c, T r) {
+  const T r2 = r * r, d2 = r2 - a * a - b * b;
+  if (d2 - c * c <= 0) return 0;
+  const T half_pi = T(pi) / 2, r3 = r2 * r / 3;
+  const T k_a = a * (3 * r2 - a * a) / 6, k_b = b * (3 * r2 - b * b) / 6;
+  const T z_top = std::sqrt(d2);
+  const T top = a * b * z_top / 3 - k_a * sphere_angle(z_top, b) - k_b * sphere_angle(z_top, a) +
+                r3 * (half_pi - sphere_angle(a * b, r * z_top));
+  const T h_a = std::sqrt(std::max(r2 - a * a - c * c, T(0)));
+  const T h_b = std::sqrt(std::max(r2 - b * b - c * c, T(0)));
+  const T v = c * (r2 - c * c / 3);
+  const T bottom = a * b * c - c * (a * h_a + b * h_b) / 3 - k_a * sphere_angle(c, h_a) -
+                   k_b * sphere_angle(c, h_b) +
+                   v * (half_pi - sphere_angle(a, h_a) - sphere_angle(b, h_b)) / 2 +
+                   r3 * (sphere_angle(a * c, r * h_a) + sphere_angle(b * c, r * h_b));
+  return top - bottom;
+}
+
+// The parts of [lo, hi] on either side of 0, reflected onto [0, inf) (the ball is symmetric):
+// part[p] = {lower, upper}; returns their number (1 or 2).
+template <class T>
+int reflected_parts(T lo, T hi, T (&part)[2][2]) {
+  if (lo >= 0) {
+    part[0][0] = lo, part[0][1] = hi;
+    return 1;
+  }
+  if (hi <= 0) {
+    part[0][0] = -hi, part[0][1] = -lo;
+    return 1;
+  }
+  part[0][0] = 0, part[0][1] = -lo;
+  part[1][0] = 0, part[1][1] = hi;
+  return 2;
+}
+
+// Volume of the ball of radius r at the origin inside the box [lo[d], lo[d] + 1] per axis: the box
+// is split at the coordinate planes and its parts (at most 8) reflected into the positive octant,
+// each part the inclusion-exclusion of G at its 8 corners (all of non-negative coordinates, so G
+// is small near the rim).
+template <class T>
+T sphere_box_volume(const std::array<T, 3>& lo, T r) {
+  T part[3][2][2];
+  int parts[3];
+  for (int d = 0; d < 3; ++d) parts[d] = reflected_parts(lo[d], lo[d] + 1, part[d]);
+  T volume = 0;
+  for (int px = 0; px < parts[0]; ++px)
+    for (int py = 0; py < parts[1]; ++py)
+      for (int pz = 0; pz < parts[2]; ++pz)
+        for (int corner = 0; corner < 8; ++corner) {
+          const int i = corner & 1, j = (corner >> 1) & 1, k = corner >> 2;
+          const T g = sphere_octant_volume(part[0][px][i], part[1][py][j], part[2][pz][k], r);
+          volume += ((i + j + k) & 1) ? -g : g;
+        }
+  return volume;
+}
 
 }  // namespace detail
 
-// Error bound of the sphere quadrature, in cell volumes (tests/imb/solid_fraction_test.cpp
-// checks it against a fine midpoint sum).
-constexpr double sphere_fraction_tolerance = 1e-10;
+// Round-off bound of sphere_cell_fraction for a sphere of radius r, in cell volumes: the closed
+// form cancels terms of order r^3, leaving errors up to about 7e-16 r^3 (below 1e-10 for
+// r <= 46, 3e-14 for r <= 4), measured by tests/imb/solid_fraction_test.cpp against the
+// long-double instance over random cells of radii 0.5..50.
+constexpr double sphere_fraction_tolerance(double r) {
+  return 1e-15 * (2.0 + r * r * r);
+}
 
 // Fraction of the unit cube with lower corner lo covered by the sphere of radius r centred at
-// the origin: V = int A(z) dz, A(z) the exact area of the slice disc of radius sqrt(r^2 - z^2)
-// inside the cell's square. The z range is split where the slice circle touches a cell edge
-// line or passes a cell corner (where A(z) is not smooth) and each piece is integrated by the
-// end-clustered Gauss rule of detail::sphere_rule_points points.
+// the origin, in closed form (detail::sphere_box_volume).
 inline double sphere_cell_fraction(const std::array<double, 3>& lo, double r) {
   std::array<double, 3> near{}, far{};
   for (int d = 0; d < 3; ++d) {
@@ -190,41 +238,7 @@ inline double sphere_cell_fraction(const std::array<double, 3>& lo, double r) {
   const double r2 = r * r;
   if (near[0] * near[0] + near[1] * near[1] + near[2] * near[2] >= r2) return 0.0;
   if (far[0] * far[0] + far[1] * far[1] + far[2] * far[2] <= r2) return 1.0;
-
-  const double z0 = std::max(lo[2], -r), z1 = std::min(lo[2] + 1.0, r);
-  const double xs[2] = {lo[0], lo[0] + 1.0}, ys[2] = {lo[1], lo[1] + 1.0};
-  std::array<double, 19> breaks{};
-  int n_breaks = 0;
-  breaks[n_breaks++] = z0;
-  breaks[n_breaks++] = z1;
-  if (z0 < 0.0 && z1 > 0.0) breaks[n_breaks++] = 0.0;
-  auto add_break = [&](double dist2) {  // slice radius s(z) = sqrt(dist2)
-    if (dist2 >= r2) return;
-    const double z = std::sqrt(r2 - dist2);
-    for (double zb : {z, -z})
-      if (zb > z0 && zb < z1) breaks[n_breaks++] = zb;
-  };
-  for (double x : xs) add_break(x * x);
-  for (double y : ys) add_break(y * y);
-  for (double x : xs)
-    for (double y : ys) add_break(x * x + y * y);
-  std::sort(breaks.begin(), breaks.begin() + n_breaks);
-
-  const auto slice_area = [&](double z) {
-    const double s = detail::half_chord(z, r);
-    return disc_rectangle_area(xs[0], xs[1], ys[0], ys[1], s);
-  };
-  static const detail::EndClusteredRule<detail::sphere_rule_points> rule;
-  double volume = 0.0;
-  for (int b = 0; b + 1 < n_breaks; ++b) {
-    const double za = breaks[b], length = breaks[b + 1] - za;
-    if (length <= 0.0) continue;
-    double sum = 0.0;
-    for (int g = 0; g < detail::sphere_rule_points; ++g)
-      sum += rule.weight[g] * slice_area(za + length * rule.node[g]);
-    volume += length * sum;
-  }
-  return std::clamp(volume, 0.0, 1.0);
+  return std::clamp(detail::sphere_box_volume(lo, r), 0.0, 1.0);
 }
 
 }  // namespace lbm::imb
