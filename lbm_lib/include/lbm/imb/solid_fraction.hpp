@@ -198,8 +198,8 @@ int reflected_parts(T lo, T hi, T (&part)[2][2]) {
 
 // Volume of the ball of radius r at the origin inside the box [lo[d], lo[d] + 1] per axis: the box
 // is split at the coordinate planes and its parts (at most 8) reflected into the positive octant,
-// each part the inclusion-exclusion of G at its 8 corners (all of non-negative coordinates, so G
-// is small near the rim).
+// each part the inclusion-exclusion of G at its 8 corners (all of non-negative coordinates, where
+// G is defined; a corner outside the ball costs one test).
 template <class T>
 T sphere_box_volume(const std::array<T, 3>& lo, T r) {
   T part[3][2][2];
