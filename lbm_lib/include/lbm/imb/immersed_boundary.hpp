@@ -229,11 +229,8 @@ class ImmersedBoundary {
   // velocities and moments of the packs without owner (an owner's u_s is formed in the sweep),
   // the same values, in the same order of operations, as build_packs.
   void refresh_velocities() {
-    const std::size_t n_packs = packs_.size();
-    for (std::size_t k = 0; k < n_packs; ++k) {
-      const CoveredPack& pack = packs_[k];
-      if (pack.owner >= 0) continue;
-      T* in = input_.data() + pack.input;
+    for (const std::size_t k : shared_packs_) {
+      T* in = input_.data() + packs_[k].input;
       const std::size_t end = pack_share_end_[k];
       for (std::size_t s = k == 0 ? 0 : pack_share_end_[k - 1]; s < end;) {
         const int lane = pack_shares_[s].lane;
@@ -284,6 +281,7 @@ class ImmersedBoundary {
     input_.clear();
     pack_shares_.clear();
     pack_share_end_.clear();
+    shared_packs_.clear();
     segment_particle_.clear();
     covered_cells_ = 0;
     full_input_ = solid_input(1.0);
@@ -493,6 +491,7 @@ class ImmersedBoundary {
       pack_shares_.back().segment = segment;
     }
     pack_share_end_.back() = pack_shares_.size();
+    shared_packs_.push_back(packs_.size() - 1);
   }
 
   // For each particle, the index in the last mapping's list of the same id (kept_) if it keeps
@@ -848,6 +847,7 @@ class ImmersedBoundary {
   double full_input_ = 0;                    // solid_input(1)
   std::vector<PackShare> pack_shares_;       // of the packs without owner, in pack order
   std::vector<std::size_t> pack_share_end_;  // shares of pack k end at pack_share_end_[k]
+  std::vector<std::size_t> shared_packs_;    // the packs with shares, in increasing order
   std::vector<int> segment_particle_;        // particle of each load segment
   std::vector<double> segment_loads_;        // load_fields per segment: force, torque parts
   std::vector<std::size_t> segment_begin_;   // segments of particle p: [begin[p], begin[p + 1])
