@@ -742,6 +742,7 @@ void FixLbImb::map_grains() {
   const double to_cells = 1.0 / s_.dx;
   const double to_lattice_speed = units_->dt() / s_.dx;
   std::vector<lbm::imb::Particle> grains;
+  grains.reserve(all);
   grain_atom_.clear();
   for (int i = 0; i < all; ++i) {
     if (!(atom->mask[i] & groupbit) || atom->map(atom->tag[i]) != i) continue;
