@@ -41,7 +41,6 @@ struct UnitParameters {
   bool same_scales(const UnitParameters& o) const {
     return dx == o.dx && dt == o.dt && rho == o.rho && tau == o.tau;
   }
-  bool operator==(const UnitParameters& o) const { return same_scales(o) && origin == o.origin; }
 };
 
 struct CheckpointHeader {
